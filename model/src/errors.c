@@ -1,0 +1,40 @@
+/* Error codes: descriptions and names, one table for both. */
+#include "internal.h"
+
+#include <stdio.h>
+
+static const struct {
+  int code;
+  const char *name;
+  const char *text;
+} tsk__errors[] = {
+    {TSK_OK, "TSK_OK", "success"},
+    {TSK_EINVAL, "TSK_EINVAL", "invalid argument"},
+    {TSK_EWORKSPACE, "TSK_EWORKSPACE", "pose outside the workspace"},
+    {TSK_ESINGULAR, "TSK_ESINGULAR", "singular posture"},
+    {TSK_ENOCONVERGE, "TSK_ENOCONVERGE", "forward displacement did not converge"},
+    {TSK_ENOASSEMBLY, "TSK_ENOASSEMBLY", "no assembly reaches these actuator positions"},
+    {TSK_ERANGE, "TSK_ERANGE", "value out of range"},
+};
+
+const char *tsk_strerror(int err) {
+  for (size_t i = 0; i < sizeof tsk__errors / sizeof tsk__errors[0]; i++)
+    if (tsk__errors[i].code == err) return tsk__errors[i].text;
+  return "unknown error";
+}
+
+const char *tsk_err_name(int err) {
+  for (size_t i = 0; i < sizeof tsk__errors / sizeof tsk__errors[0]; i++)
+    if (tsk__errors[i].code == err) return tsk__errors[i].name;
+  return "TSK_UNKNOWN";
+}
+
+int tsk__fail(tsk_diag *diag, int err, const char *fmt, ...) {
+  if (diag) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(diag->msg, sizeof diag->msg, fmt, ap);
+    va_end(ap);
+  }
+  return err;
+}

@@ -1,0 +1,48 @@
+/* Internals of the trishake model (prefix tsk__): small planar-vector and
+ * 3x3 helpers shared by the model's source files. Not installed. */
+#ifndef TRISHAKE_MODEL_INTERNAL_H
+#define TRISHAKE_MODEL_INTERNAL_H
+
+#include "trishake/model.h"
+
+#include <stdarg.h>
+
+/* pi (M_PI is not part of C11) */
+#define TSK__PI 3.14159265358979323846
+
+/* a . b */
+static inline double tsk__dot2(const double a[2], const double b[2]) {
+  return a[0] * b[0] + a[1] * b[1];
+}
+/* a x b (the z component of the planar cross product) */
+static inline double tsk__cross2(const double a[2], const double b[2]) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+/* E a: rotation of a by +90 degrees */
+static inline void tsk__perp2(const double a[2], double out[2]) {
+  const double ax = a[0];
+  out[0] = -a[1];
+  out[1] = ax;
+}
+
+/* Inverts a 3x3 matrix; returns its determinant (0 leaves `inv` untouched). */
+double tsk__inv3(const double a[3][3], double inv[3][3]);
+/* out = a b (3x3); out must not alias a or b */
+void tsk__mul3(const double a[3][3], const double b[3][3], double out[3][3]);
+/* out += a^T diag(m) b (3x3): the inertia-dyad sandwich of the NOC */
+void tsk__add_at_m_b(const double a[3][3], const double m[3], const double b[3][3],
+                     double out[3][3]);
+/* y = a x (3x3 times 3) */
+void tsk__mulv3(const double a[3][3], const double x[3], double y[3]);
+/* Solves a x = b for symmetric positive definite a (Cholesky); returns 0, or
+ * TSK_ESINGULAR if a is not positive definite. */
+int tsk__solve_spd3(const double a[3][3], const double b[3], double x[3]);
+
+/* Inertia dyad diagonal [I, m, m] of body i (0-2 sliders, 3-5 links, 6 platform). */
+void tsk__body_dyad(const tsk_robot *r, int body, double m[3]);
+
+/* Formats a message into diag (if not NULL) and returns err. */
+int tsk__fail(tsk_diag *diag, int err, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

@@ -1,0 +1,126 @@
+/* Profiles: harmonic sums per axis with analytic derivatives, an optional
+ * sampled motion, and the quintic ramp that starts and ends them at rest. */
+#include "internal.h"
+
+#include <math.h>
+
+static const char *const tsk__axis_name[3] = {"theta", "x", "y"};
+
+int tsk_profile_validate(const tsk_profile *pr, tsk_diag *diag) {
+  if (!pr) return tsk__fail(diag, TSK_EINVAL, "profile: NULL");
+  if (!isfinite(pr->duration_s) || pr->duration_s < 0.0)
+    return tsk__fail(diag, TSK_EINVAL, "duration_s: must be finite and >= 0, got %g",
+                     pr->duration_s);
+  if (!isfinite(pr->ramp_s) || pr->ramp_s < 0.0)
+    return tsk__fail(diag, TSK_EINVAL, "ramp_s: must be finite and >= 0, got %g", pr->ramp_s);
+  if (2.0 * pr->ramp_s > pr->duration_s)
+    return tsk__fail(diag, TSK_EINVAL,
+                     "ramp_s: two ramps of %g s do not fit in a duration of %g s", pr->ramp_s,
+                     pr->duration_s);
+  for (int a = 0; a < 3; a++) {
+    const tsk_axis *ax = &pr->axis[a];
+    const char *an = tsk__axis_name[a];
+    if (!isfinite(ax->offset))
+      return tsk__fail(diag, TSK_EINVAL, "%s.offset: must be finite, got %g", an, ax->offset);
+    if (ax->n_harm > TSK_MAX_HARMONICS)
+      return tsk__fail(diag, TSK_ERANGE, "%s.harmonics: %zu harmonics, at most %d", an,
+                       ax->n_harm, TSK_MAX_HARMONICS);
+    if (ax->n_harm > 0 && !ax->harm)
+      return tsk__fail(diag, TSK_EINVAL, "%s.harmonics: NULL with %zu entries", an, ax->n_harm);
+    for (size_t i = 0; i < ax->n_harm; i++) {
+      const tsk_harmonic *h = &ax->harm[i];
+      if (!isfinite(h->amp))
+        return tsk__fail(diag, TSK_EINVAL, "%s.harmonics[%zu].amp: must be finite, got %g", an,
+                         i, h->amp);
+      if (!isfinite(h->freq_hz) || h->freq_hz < 0.0)
+        return tsk__fail(diag, TSK_EINVAL,
+                         "%s.harmonics[%zu].freq_hz: must be finite and >= 0, got %g", an, i,
+                         h->freq_hz);
+      if (!isfinite(h->phase_rad))
+        return tsk__fail(diag, TSK_EINVAL, "%s.harmonics[%zu].phase_rad: must be finite, got %g",
+                         an, i, h->phase_rad);
+    }
+  }
+  return TSK_OK;
+}
+
+void tsk_ramp_weight(double t_s, double ramp_s, double duration_s, double w[3]) {
+  w[0] = 1.0;
+  w[1] = w[2] = 0.0;
+  if (!(ramp_s > 0.0)) return;
+  if (t_s <= 0.0 || t_s >= duration_s) {
+    w[0] = 0.0;
+    return;
+  }
+  double s, sign;
+  if (t_s < ramp_s) {
+    s = t_s / ramp_s;
+    sign = 1.0;
+  } else if (t_s > duration_s - ramp_s) {
+    s = (duration_s - t_s) / ramp_s; /* mirror image: ds/dt = -1/ramp */
+    sign = -1.0;
+  } else {
+    return;
+  }
+  const double s2 = s * s, s3 = s2 * s;
+  w[0] = s3 * (10.0 - 15.0 * s + 6.0 * s2);
+  w[1] = sign * 30.0 * s2 * (1.0 - 2.0 * s + s2) / ramp_s;
+  w[2] = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) / (ramp_s * ramp_s);
+}
+
+void tsk_profile_eval(const tsk_profile *pr, double t_s, tsk_traj_point *out) {
+  const double two_pi = 2.0 * TSK__PI;
+  for (int a = 0; a < 3; a++) {
+    const tsk_axis *ax = &pr->axis[a];
+    double x = ax->offset, xd = 0.0, xdd = 0.0;
+    for (size_t i = 0; i < ax->n_harm; i++) {
+      const tsk_harmonic *h = &ax->harm[i];
+      const double om = two_pi * h->freq_hz;
+      const double arg = om * t_s + h->phase_rad;
+      const double s = sin(arg), c = cos(arg);
+      x += h->amp * s;
+      xd += h->amp * om * c;
+      xdd -= h->amp * om * om * s;
+    }
+    out->p[a] = x;
+    out->pdot[a] = xd;
+    out->pddot[a] = xdd;
+  }
+  if (pr->source.eval) {
+    double p[3], pd[3], pdd[3];
+    pr->source.eval(pr->source.ctx, t_s, p, pd, pdd);
+    for (int a = 0; a < 3; a++) {
+      out->p[a] += p[a];
+      out->pdot[a] += pd[a];
+      out->pddot[a] += pdd[a];
+    }
+  }
+  if (pr->ramp_s > 0.0) {
+    /* the displacement from the reference posture (p = 0) times w(t) */
+    double w[3];
+    tsk_ramp_weight(t_s, pr->ramp_s, pr->duration_s, w);
+    for (int a = 0; a < 3; a++) {
+      const double x = out->p[a], xd = out->pdot[a], xdd = out->pddot[a];
+      out->p[a] = w[0] * x;
+      out->pdot[a] = w[1] * x + w[0] * xd;
+      out->pddot[a] = w[2] * x + 2.0 * w[1] * xd + w[0] * xdd;
+    }
+  }
+}
+
+int tsk_sample_count(double rate_hz, double duration_s, uint64_t *n_out, tsk_diag *diag) {
+  if (!isfinite(rate_hz) || !(rate_hz > 0.0))
+    return tsk__fail(diag, TSK_EINVAL, "rate_hz: must be finite and > 0, got %g", rate_hz);
+  if (!isfinite(duration_s) || duration_s < 0.0)
+    return tsk__fail(diag, TSK_EINVAL, "duration_s: must be finite and >= 0, got %g", duration_s);
+  const double n = round(duration_s * rate_hz);
+  if (!(n <= TSK_MAX_SAMPLES))
+    return tsk__fail(diag, TSK_ERANGE,
+                     "duration_s: %g s at %g Hz makes %.4g samples, at most %.0f", duration_s,
+                     rate_hz, n, TSK_MAX_SAMPLES);
+  if (n < 1.0)
+    return tsk__fail(diag, TSK_ERANGE, "duration_s: %g s at %g Hz makes no sample", duration_s,
+                     rate_hz);
+  *n_out = (uint64_t)n;
+  return TSK_OK;
+}

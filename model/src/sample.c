@@ -1,0 +1,38 @@
+/* Inverse kinematics and dynamics of trajectory points: the per-sample path. */
+#include "internal.h"
+
+int tsk_inverse_dynamics(const tsk_model *m, const tsk_traj_point *tp, tsk_sample *out,
+                         tsk_diag *diag) {
+  tsk_posture pos;
+  int err = tsk_posture_solve(m, tp->p, &pos, diag);
+  if (err) return err;
+  tsk_rates rt;
+  tsk_accels acc;
+  tsk_rates_solve(m, &pos, tp->pdot, &rt);
+  tsk_accels_solve(m, &pos, &rt, tp->pddot, &acc);
+  tsk_actuator_forces(m, &pos, &rt, &acc, out->tau_N);
+  for (int j = 0; j < 3; j++) {
+    out->p[j] = tp->p[j];
+    out->rho_m[j] = pos.rho_m[j];
+    out->rhodot_mps[j] = rt.u[j];
+    out->rhoddot_mps2[j] = acc.udot[j];
+    out->cos_phi_a[j] = pos.cos_phi_a[j];
+  }
+  out->cond_h = pos.cond_h;
+  return TSK_OK;
+}
+
+int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz, uint64_t k0,
+                      size_t count, tsk_sample *out, tsk_summary *summary, tsk_diag *diag) {
+  for (size_t i = 0; i < count; i++) {
+    const double t_s = (double)(k0 + i) / rate_hz;
+    tsk_traj_point tp;
+    tsk_profile_eval(pr, t_s, &tp);
+    tsk_diag why;
+    int err = tsk_inverse_dynamics(m, &tp, &out[i], &why);
+    if (err) return tsk__fail(diag, err, "t = %.9g s: %s", t_s, why.msg);
+    out[i].t_s = t_s;
+    if (summary) tsk_summary_add(summary, &m->robot.limits, &out[i]);
+  }
+  return TSK_OK;
+}
