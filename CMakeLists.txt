@@ -14,7 +14,7 @@ endif()
 
 option(TRISHAKE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(TRISHAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(TRISHAKE_DDS "Build the DDS daemon and clients (needs Cyclone DDS)" ON)
+option(TRISHAKE_DDS "Build the DDS daemon and clients (needs Cyclone DDS)" OFF)
 
 set(TRISHAKE_WARNINGS -Wall -Wextra -Wshadow -Wformat=2 -Wvla)
 if(TRISHAKE_WERROR)
@@ -31,6 +31,8 @@ endif()
 include(CTest)
 
 add_subdirectory(model)
+add_subdirectory(io)
+add_subdirectory(clients)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

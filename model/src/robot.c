@@ -10,23 +10,24 @@
 #define TSK__DEFAULT_COND_H_MAX 25.0
 
 tsk_robot tsk_robot_default(void) {
-  const double g_mm2_to_kg_m2 = 1e-9; /* Table I gives g mm^2 */
+  /* paper eq. 32 and Table I, in SI (Table I gives g and g mm^2) */
   tsk_robot r = {
       .base_side_m = 0.400,
       .platform_side_m = 0.110,
       .link_length_m = 0.15915,
-      .link_com_m = 0.15915 / 2.0, /* assumed: mid-link */
-      .slider_mass_kg = (1020.0 + 449.66) * 1e-3,
-      .link_mass_kg = 638.63e-3,
-      .link_inertia_kgm2 = 1578606.60 * g_mm2_to_kg_m2,
-      .platform_mass_kg = (417.35 + 287.65 + 1047.57) * 1e-3,
-      /* assumed: the three parts' c.o.m. all at the centroid */
-      .platform_inertia_kgm2 = (716283.92 + 132353.74 + 5324476.16) * g_mm2_to_kg_m2,
+      .link_com_m = 0.079575,            /* assumed: mid-link, l / 2 */
+      .slider_mass_kg = 1.46966,         /* moving coil 1020 g + actuator plate 449.66 g */
+      .link_mass_kg = 0.63863,
+      .link_inertia_kgm2 = 1.5786066e-3, /* 1 578 606.60 g mm^2 */
+      .platform_mass_kg = 1.75257,       /* 417.35 g + 287.65 g + 1047.57 g */
+      /* 716 283.92 + 132 353.74 + 5 324 476.16 g mm^2; assumed: all three
+       * parts' c.o.m. at the centroid */
+      .platform_inertia_kgm2 = 6.17311382e-3,
       .gravity_mps2 = {0.0, 0.0},
       .slider_damping_Nspm = 0.0,
       .limits =
           {
-              .stroke_half_m = 24.9e-3 / 2.0,
+              .stroke_half_m = 0.01245, /* 24.9 mm total stroke */
               .force_peak_N = 262.0,
               .speed_max_mps = 0.0,
               .cos_phi_a_min = TSK__DEFAULT_COS_PHI_A_MIN,

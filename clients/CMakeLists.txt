@@ -1,0 +1,7 @@
+# Clients: the shared client library and the `trishake` command.
+add_subdirectory(lib)
+add_subdirectory(trishake)
+# The DDS client pieces (written separately) only when DDS is built.
+if(TRISHAKE_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
+  add_subdirectory(dds)
+endif()

@@ -1,0 +1,233 @@
+/*
+ * trishake client library (prefix tsc_): what every trishake command shares,
+ * so `predict` (local model) and `submit` (over DDS) read the same options,
+ * write the same CSV and print the same summary.
+ *
+ *   - exit statuses (the one table; the README copies it)
+ *   - profile options: --profile, --x/--y/--theta SPEC, --rate, --duration,
+ *     --ramp, parsed into a tsk_profile
+ *   - the CSV writer for predicted or received samples
+ *   - the human-readable summary of a tsk_summary
+ *   - an output file that only appears under its name once complete
+ *
+ * Error reporting: functions that can fail on user input take `char *err,
+ * size_t err_size` and write one line without a trailing newline and
+ * without the program prefix (the command adds "trishake predict: ").
+ */
+#ifndef TRISHAKE_CLIENT_H
+#define TRISHAKE_CLIENT_H
+
+#include <getopt.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "trishake/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------ */
+/* Exit statuses of every trishake command                                  */
+
+typedef enum tsc_exit {
+  TSC_EXIT_OK = 0,        /* done; the prediction respects every limit */
+  TSC_EXIT_ERROR = 1,     /* I/O or internal error (unreadable file, full disk, no memory) */
+  TSC_EXIT_USAGE = 2,     /* bad input: unknown flag, malformed SPEC, bad value or robot file */
+  TSC_EXIT_LIMIT = 3,     /* prediction written in full, but a limit was broken */
+  TSC_EXIT_WORKSPACE = 4, /* a pose out of the workspace or singular: nothing useful written */
+  TSC_EXIT_REJECTED = 5,  /* the server rejected the request */
+  TSC_EXIT_ABORTED = 6,   /* aborted or failed on the server */
+  TSC_EXIT_TIMEOUT = 7,   /* timed out, or the server was lost */
+} tsc_exit;
+
+/* One line describing exit status `status` (the comments above, for
+ * --help), or NULL for a status not in the table. */
+const char *tsc_exit_description(int status);
+
+/* ------------------------------------------------------------------------ */
+/* Profile options                                                          */
+
+/* getopt_long ids of the profile options; ids from TSC_OPT_PROFILE_END on
+ * are free for a command's own long-only options. */
+enum {
+  TSC_OPT_PROFILE = 0x100,
+  TSC_OPT_X,
+  TSC_OPT_Y,
+  TSC_OPT_THETA,
+  TSC_OPT_RATE,
+  TSC_OPT_DURATION,
+  TSC_OPT_RAMP,
+  TSC_OPT_PROFILE_END
+};
+
+/* Entries for a command's `struct option` table:
+ *   static const struct option opts[] = {
+ *     TSC_PROFILE_LONG_OPTIONS,
+ *     {"out", required_argument, NULL, 'o'},
+ *     {NULL, 0, NULL, 0}};                                                  */
+// clang-format off
+#define TSC_PROFILE_LONG_OPTIONS                                \
+  {"profile", required_argument, NULL, TSC_OPT_PROFILE},       \
+  {"x", required_argument, NULL, TSC_OPT_X},                   \
+  {"y", required_argument, NULL, TSC_OPT_Y},                   \
+  {"theta", required_argument, NULL, TSC_OPT_THETA},           \
+  {"rate", required_argument, NULL, TSC_OPT_RATE},             \
+  {"duration", required_argument, NULL, TSC_OPT_DURATION},     \
+  {"ramp", required_argument, NULL, TSC_OPT_RAMP}
+// clang-format on
+
+/* Help text for those options, for a command's --help. */
+#define TSC_PROFILE_HELP                                                                           \
+  "Motion (at least one of --profile, --x, --y, --theta):\n"                                       \
+  "  --profile NAME    the paper's trajectories: paper-1 or paper-2 (eq. 33-34)\n"                 \
+  "  --x SPEC          add a harmonic to x; SPEC = AMP:FREQ_HZ[:PHASE_DEG[:OFFSET]],\n"            \
+  "                    AMP and OFFSET in mm; repeat to add harmonics, offsets add\n"               \
+  "  --y SPEC          the same for y (mm)\n"                                                      \
+  "  --theta SPEC      the same for theta, AMP and OFFSET in degrees\n"                            \
+  "                    each term is AMP sin(2 pi FREQ_HZ t + PHASE_DEG) + OFFSET\n"                \
+  "  --rate HZ         sample rate (default 1000)\n"                                               \
+  "  --duration S      length of the motion (default 0.6); samples k = 0 ..\n"                     \
+  "                    round(S * HZ) - 1 at t = k / HZ\n"                                          \
+  "  --ramp S          smooth ramp from and back to rest over S seconds at each end\n"             \
+  "                    (default 0: none)\n"
+
+#define TSC_DEFAULT_RATE_HZ 1000.0
+#define TSC_DEFAULT_DURATION_S 0.6
+
+/* One axis as the options built it: harmonics in SI (m or rad). */
+typedef struct tsc_axis_args {
+  tsk_harmonic *harm; /* owned (malloc'd), n_harm used of cap */
+  size_t n_harm, cap;
+  double offset; /* m or rad, the sum of every offset given */
+} tsc_axis_args;
+
+/* The profile options of one command line. Owns its harmonic arrays:
+ * tsc_profile_args_free() releases them. */
+typedef struct tsc_profile_args {
+  tsc_axis_args axis[3];    /* by TSK_AXIS_THETA, TSK_AXIS_X, TSK_AXIS_Y */
+  double rate_hz;           /* TSC_DEFAULT_RATE_HZ unless --rate */
+  double duration_s;        /* TSC_DEFAULT_DURATION_S unless --duration */
+  double ramp_s;            /* 0 unless --ramp */
+  const char *profile_name; /* the --profile given (static string), or NULL */
+  unsigned n_specs;         /* --x, --y, --theta given */
+} tsc_profile_args;
+
+/* Sets the defaults, no motion. Cannot fail. */
+void tsc_profile_args_init(tsc_profile_args *a);
+/* Frees the harmonic arrays; `a` may then be initialised again. */
+void tsc_profile_args_free(tsc_profile_args *a);
+
+/* True when `opt_id` is one of the TSC_OPT_* profile options. */
+bool tsc_profile_is_opt(int opt_id);
+
+/* Applies one profile option (`opt_id` from getopt_long, `arg` = optarg).
+ * Returns TSC_EXIT_OK, TSC_EXIT_USAGE with `err` saying what is wrong
+ * ("--x '1:abc': FREQ_HZ: not a number: 'abc'"; "--rate: must be > 0";
+ * also for an opt_id that is not a profile option), or TSC_EXIT_ERROR (out
+ * of memory). A command's getopt loop hands it every id for which
+ * tsc_profile_is_opt() is true:
+ *
+ *   default:
+ *     if (!tsc_profile_is_opt(c)) ... unknown option ...
+ *     if ((st = tsc_profile_opt(&pa, c, optarg, err, sizeof err)) != TSC_EXIT_OK) ...
+ */
+int tsc_profile_opt(tsc_profile_args *a, int opt_id, const char *arg, char *err, size_t err_size);
+
+/* Parses one SPEC = AMP:FREQ_HZ[:PHASE_DEG[:OFFSET]] for `axis`
+ * (TSK_AXIS_*): AMP and OFFSET in mm for x/y, in degrees for theta;
+ * PHASE_DEG in degrees; all converted to SI. Every field must be a finite
+ * decimal number with nothing around it (no empty field, no blank, no
+ * trailing text, no NaN/inf), FREQ_HZ >= 0, two to four fields. Returns
+ * TSC_EXIT_OK with *h and *offset (0 when not given) set, or TSC_EXIT_USAGE
+ * with `err` naming the field. `err` does not include the option name. */
+int tsc_spec_parse(int axis, const char *spec, tsk_harmonic *h, double *offset, char *err,
+                   size_t err_size);
+
+/* Adds the named profile `name` ("paper-1", "paper-2") to `a`. Returns
+ * TSC_EXIT_OK, TSC_EXIT_USAGE (unknown name, or a profile already named) or
+ * TSC_EXIT_ERROR (out of memory). tsc_profile_opt() calls it for --profile. */
+int tsc_profile_add_named(tsc_profile_args *a, const char *name, char *err, size_t err_size);
+
+/* What a command samples: a tsk_profile that borrows the args' arrays
+ * (valid while the tsc_profile_args lives, unchanged), its rate and its
+ * sample count. */
+typedef struct tsc_profile_view {
+  tsk_profile profile;
+  double rate_hz;
+  uint64_t n_samples; /* round(duration_s * rate_hz), 1 .. TSK_MAX_SAMPLES */
+} tsc_profile_view;
+
+/* Checks the options as a whole and builds the view: TSC_EXIT_OK, or
+ * TSC_EXIT_USAGE when there is no motion (no --profile and no SPEC), the
+ * profile is invalid (tsk_profile_validate: 2 ramp > duration) or the
+ * sample count is out of range (tsk_sample_count: none, or > 1e8). */
+int tsc_profile_args_view(const tsc_profile_args *a, tsc_profile_view *v, char *err,
+                          size_t err_size);
+
+/* ------------------------------------------------------------------------ */
+/* CSV of samples                                                           */
+
+/* The header line. Pose columns are x, y, theta (tsk_sample.p is
+ * [theta, x, y]); all SI. */
+#define TSC_CSV_HEADER                                                                             \
+  "t_s,x_m,y_m,theta_rad,rho1_m,rho2_m,rho3_m,rhodot1_mps,rhodot2_mps,rhodot3_mps,"                \
+  "rhoddot1_mps2,rhoddot2_mps2,rhoddot3_mps2,tau1_N,tau2_N,tau3_N\n"
+
+/* Writes TSC_CSV_HEADER. Returns 0, or -1 on a stream error (errno set). */
+int tsc_csv_write_header(FILE *f);
+
+/* Writes one row per sample, every value "%.17g" (reads back exactly).
+ * No allocation; the stream's own buffering does the rest (give a file a
+ * large buffer with setvbuf for speed: tsc_output_open does). Returns 0, or
+ * -1 on a stream error (errno set). */
+int tsc_csv_write_samples(FILE *f, const tsk_sample *s, size_t n);
+
+/* ------------------------------------------------------------------------ */
+/* Summary                                                                  */
+
+/* Prints a block for a person: sample count and time span, per actuator the
+ * peak |rho| (mm), |rhodot| (mm/s), |tau| (N) with their times and the
+ * margins left to `lim`, the singularity margins, then every violation
+ * (tsk_violation_describe), or "all limits respected". Returns 0, or -1 on
+ * a stream error. */
+int tsc_summary_print(FILE *f, const tsk_summary *s, const tsk_limits *lim, double rate_hz);
+
+/* ------------------------------------------------------------------------ */
+/* Output that appears only when complete                                  */
+
+/* A CSV destination: stdout, or a regular file written as PATH.tmp and
+ * renamed to PATH by tsc_output_commit, so a failed run never leaves a PATH
+ * that looks complete ("atomic"). An existing PATH that is not a regular
+ * file (a device such as /dev/null, a FIFO, a symlink) is written directly:
+ * renaming onto it would replace it. */
+typedef struct tsc_output {
+  FILE *f;        /* write here */
+  char *path;     /* final name (owned), NULL for stdout */
+  char *tmp_path; /* PATH.tmp (owned), NULL for stdout or a direct write */
+} tsc_output;
+
+/* Opens `path` (NULL or "-": stdout). Returns TSC_EXIT_OK, or
+ * TSC_EXIT_ERROR with `err` ("out.csv.tmp: Permission denied"). */
+int tsc_output_open(tsc_output *o, const char *path, char *err, size_t err_size);
+/* True when `o` goes through PATH.tmp (nothing appears at PATH on failure). */
+bool tsc_output_is_atomic(const tsc_output *o);
+/* "stdout" or PATH, for messages ("the CSV in PATH is incomplete"). */
+const char *tsc_output_name(const tsc_output *o);
+/* Flushes and closes, renames PATH.tmp to PATH. Returns TSC_EXIT_OK, or
+ * TSC_EXIT_ERROR with `err` (write error, e.g. disk full: the temporary file
+ * is then removed). `o` is released either way. */
+int tsc_output_commit(tsc_output *o, char *err, size_t err_size);
+/* Closes and removes PATH.tmp (stdout: flushes; a direct write is left as
+ * far as it got). `o` is released. */
+void tsc_output_discard(tsc_output *o);
+/* True when `o` writes to stdout. */
+bool tsc_output_is_stdout(const tsc_output *o);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TRISHAKE_CLIENT_H */

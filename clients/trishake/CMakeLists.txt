@@ -1,0 +1,24 @@
+# The `trishake` command: one program, subcommands dispatched by main.c.
+add_executable(trishake
+  main.c
+  cmd_predict.c
+  cmd_robot.c
+  cli_util.c
+)
+target_link_libraries(trishake PRIVATE trishake_client trishake_io trishake_model)
+target_compile_definitions(trishake PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}")
+
+# ---- DDS subcommands (submit, monitor, status, abort) -------------------
+# Written by the DDS engineer: add their sources and libraries here, inside
+# this block, and keep the macro: commands.h and main.c only declare and
+# list the DDS subcommands when TRISHAKE_HAVE_DDS is defined.
+#
+if(TRISHAKE_DDS)
+  target_sources(trishake PRIVATE cmd_submit.c cmd_monitor.c cmd_status.c cmd_abort.c dds_cli.c)
+  target_link_libraries(trishake PRIVATE trishake_ddsclient)
+  # POSIX.1-2008 for sigaction, gmtime_r and isatty under strict C11.
+  set_source_files_properties(cmd_submit.c cmd_monitor.c cmd_status.c cmd_abort.c dds_cli.c
+    PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
+  target_compile_definitions(trishake PRIVATE TRISHAKE_HAVE_DDS)
+endif()
+# ---- end of DDS subcommands ---------------------------------------------

@@ -1,0 +1,59 @@
+/* Command-line helpers shared by the subcommands: one error format, one
+ * way to report a bad option, one way to get a robot. */
+#include "commands.h"
+#include "trishake/io.h"
+
+#include <getopt.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void tsc_cli_error(const char *cmd, const char *fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  (void)vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  /* Nothing sensible to do if stderr itself fails. */
+  (void)fprintf(stderr, "trishake %s: %s\n", cmd, msg);
+}
+
+int tsc_cli_bad_option(const char *cmd, int c, char **argv) {
+  /* getopt_long leaves the offending word at argv[optind - 1] when it is a
+   * long option; a short one may sit inside a cluster ("-hz"), where only
+   * optopt names it. */
+  const char *word = optind > 0 ? argv[optind - 1] : "";
+  char name[64];
+  if (strncmp(word, "--", 2) == 0)
+    (void)snprintf(name, sizeof name, "%.*s", (int)strcspn(word, "="), word);
+  else if (optopt > 0 && optopt < 0x100)
+    (void)snprintf(name, sizeof name, "-%c", optopt);
+  else
+    (void)snprintf(name, sizeof name, "%s", word);
+  if (c == ':')
+    tsc_cli_error(cmd, "option '%s' needs an argument", name);
+  else
+    tsc_cli_error(cmd, "unknown option '%s' (see trishake help %s)", name, cmd);
+  return TSC_EXIT_USAGE;
+}
+
+int tsc_cli_load_model(const char *cmd, const char *path, tsk_model *model) {
+  tsk_robot robot = tsk_robot_default();
+  tsk_diag diag;
+  if (path) {
+    int rc = tsio_robot_load(path, &robot, &diag);
+    if (rc == TSIO_EIO || rc == TSIO_ENOMEM) {
+      tsc_cli_error(cmd, "%s", diag.msg);
+      return TSC_EXIT_ERROR;
+    }
+    if (rc != TSK_OK) {
+      tsc_cli_error(cmd, "%s", diag.msg);
+      return TSC_EXIT_USAGE;
+    }
+  }
+  if (tsk_model_init(model, &robot, &diag) != TSK_OK) {
+    tsc_cli_error(cmd, "robot: %s", diag.msg);
+    return TSC_EXIT_USAGE;
+  }
+  return TSC_EXIT_OK;
+}

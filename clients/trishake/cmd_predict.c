@@ -1,0 +1,187 @@
+/* trishake predict: inverse dynamics of a profile with the local model,
+ * CSV on --out (or stdout), summary on stderr. */
+#include "commands.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static const char *const tsc__predict_cmd = "predict";
+
+/* Samples per tsk_predict_block call: large enough to amortise the call
+ * and the writes, small enough to stay in cache (1024 * 168 B). */
+enum { TSC__CHUNK = 1024 };
+
+enum { TSC__OPT_ROBOT = TSC_OPT_PROFILE_END };
+
+static const char tsc__predict_help[] =
+    "usage: trishake predict [--profile NAME] [--x SPEC]... [--y SPEC]... [--theta SPEC]...\n"
+    "                        [--rate HZ] [--duration S] [--ramp S] [--robot FILE]\n"
+    "                        [--out FILE|-]\n"
+    "\n"
+    "Predicts actuator displacements, rates, accelerations and forces of a platform\n"
+    "motion with the local dynamics model. Writes one CSV row per sample (all SI) to\n"
+    "--out (default stdout) and a summary of peaks, margins and broken limits to\n"
+    "stderr.\n"
+    "\n" TSC_PROFILE_HELP "\n"
+    "Other options:\n"
+    "  --robot FILE      robot description (JSON; default: the paper's robot)\n"
+    "  -o, --out FILE    write the CSV to FILE (a regular file is written as FILE.tmp\n"
+    "                    and renamed when complete); '-' = stdout (default)\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "Exit status: 0 done, 1 I/O error, 2 bad input, 3 written but a limit broken,\n"
+    "4 out of the workspace or singular (no usable output).\n";
+
+typedef struct tsc__predict_opts {
+  tsc_profile_args profile;
+  const char *robot_path; /* NULL: the paper's robot */
+  const char *out_path;   /* NULL or "-": stdout */
+  int help;
+} tsc__predict_opts;
+
+/* Parses argv into *o; prints the error itself. Returns a tsc_exit. */
+static int tsc__predict_parse(tsc__predict_opts *o, int argc, char **argv) {
+  static const struct option opts[] = {
+      TSC_PROFILE_LONG_OPTIONS,
+      {"robot", required_argument, NULL, TSC__OPT_ROBOT},
+      {"out", required_argument, NULL, 'o'},
+      {"help", no_argument, NULL, 'h'},
+      {NULL, 0, NULL, 0},
+  };
+  opterr = 0; /* we print our own one-line messages */
+  int c;
+  while ((c = getopt_long(argc, argv, ":ho:", opts, NULL)) != -1) {
+    switch (c) {
+    case 'h':
+      o->help = 1;
+      break;
+    case 'o':
+      o->out_path = optarg;
+      break;
+    case TSC__OPT_ROBOT:
+      o->robot_path = optarg;
+      break;
+    case '?':
+    case ':':
+      return tsc_cli_bad_option(tsc__predict_cmd, c, argv);
+    default: {
+      char err[256];
+      int st = tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
+      if (st != TSC_EXIT_OK) {
+        tsc_cli_error(tsc__predict_cmd, "%s", err);
+        return st;
+      }
+    }
+    }
+  }
+  if (optind < argc) {
+    tsc_cli_error(tsc__predict_cmd, "unexpected argument '%s'", argv[optind]);
+    return TSC_EXIT_USAGE;
+  }
+  return TSC_EXIT_OK;
+}
+
+/* Where the output stands when a run fails, for the end of the message. */
+static void tsc__output_note(const tsc_output *out, uint64_t rows_written, char *note,
+                             size_t size) {
+  if (tsc_output_is_atomic(out))
+    (void)snprintf(note, size, "no output file written");
+  else if (rows_written == 0)
+    (void)snprintf(note, size, "no CSV written");
+  else
+    (void)snprintf(note, size, "the CSV %s %s is incomplete",
+                   tsc_output_is_stdout(out) ? "on" : "in", tsc_output_name(out));
+}
+
+/* Predicts every sample in chunks and writes them. Returns a tsc_exit; on
+ * failure the error has been printed and `out` is left for the caller to
+ * discard. */
+static int tsc__predict_run(const tsk_model *model, const tsc_profile_view *v, tsc_output *out,
+                            tsk_summary *summary) {
+  tsk_sample *buf = malloc(TSC__CHUNK * sizeof *buf);
+  if (!buf) {
+    tsc_cli_error(tsc__predict_cmd, "out of memory");
+    return TSC_EXIT_ERROR;
+  }
+  int st = TSC_EXIT_OK;
+  uint64_t done = 0;
+  while (st == TSC_EXIT_OK && done < v->n_samples) {
+    const uint64_t left = v->n_samples - done;
+    const size_t n = left < TSC__CHUNK ? (size_t)left : TSC__CHUNK;
+    tsk_diag diag;
+    int rc = tsk_predict_block(model, &v->profile, v->rate_hz, done, n, buf, summary, &diag);
+    if (rc != TSK_OK) {
+      /* The diag names the time; the model's codes say which kind. */
+      const int ws = rc == TSK_EWORKSPACE || rc == TSK_ESINGULAR;
+      char note[128];
+      tsc__output_note(out, done, note, sizeof note);
+      tsc_cli_error(tsc__predict_cmd, "%s: %s; %s", tsk_strerror(rc), diag.msg, note);
+      st = ws ? TSC_EXIT_WORKSPACE : TSC_EXIT_ERROR;
+      break;
+    }
+    /* The header waits for the first good chunk, so that a motion out of
+     * the workspace from t = 0 writes nothing at all to stdout. */
+    if ((done == 0 && tsc_csv_write_header(out->f) != 0) ||
+        tsc_csv_write_samples(out->f, buf, n) != 0) {
+      char note[128];
+      tsc__output_note(out, 1, note, sizeof note);
+      tsc_cli_error(tsc__predict_cmd, "writing the CSV failed; %s", note);
+      st = TSC_EXIT_ERROR;
+      break;
+    }
+    done += n;
+  }
+  free(buf);
+  return st;
+}
+
+int tsc_cmd_predict(int argc, char **argv) {
+  tsc__predict_opts o = {.robot_path = NULL, .out_path = NULL, .help = 0};
+  tsc_profile_args_init(&o.profile);
+  int st = tsc__predict_parse(&o, argc, argv);
+  if (st == TSC_EXIT_OK && o.help) {
+    st = fputs(tsc__predict_help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
+    tsc_profile_args_free(&o.profile);
+    return st;
+  }
+
+  tsc_profile_view view;
+  char err[256];
+  if (st == TSC_EXIT_OK) {
+    st = tsc_profile_args_view(&o.profile, &view, err, sizeof err);
+    if (st != TSC_EXIT_OK) tsc_cli_error(tsc__predict_cmd, "%s", err);
+  }
+  tsk_model model;
+  if (st == TSC_EXIT_OK) st = tsc_cli_load_model(tsc__predict_cmd, o.robot_path, &model);
+
+  tsc_output out;
+  if (st == TSC_EXIT_OK) {
+    st = tsc_output_open(&out, o.out_path, err, sizeof err);
+    if (st != TSC_EXIT_OK) tsc_cli_error(tsc__predict_cmd, "%s", err);
+  }
+  if (st != TSC_EXIT_OK) {
+    tsc_profile_args_free(&o.profile);
+    return st;
+  }
+
+  tsk_summary summary;
+  tsk_summary_init(&summary);
+  st = tsc__predict_run(&model, &view, &out, &summary);
+  if (st == TSC_EXIT_OK) {
+    const bool atomic = tsc_output_is_atomic(&out); /* commit releases `out` */
+    st = tsc_output_commit(&out, err, sizeof err);
+    if (st != TSC_EXIT_OK)
+      tsc_cli_error(tsc__predict_cmd, "%s%s", err, atomic ? "; no output file written" : "");
+  } else {
+    tsc_output_discard(&out);
+  }
+  if (st == TSC_EXIT_OK) {
+    if (tsc_summary_print(stderr, &summary, &model.robot.limits, view.rate_hz) != 0)
+      st = TSC_EXIT_ERROR;
+    else if (summary.n_violated > 0)
+      st = TSC_EXIT_LIMIT;
+  }
+  tsc_profile_args_free(&o.profile);
+  return st;
+}

@@ -1,0 +1,39 @@
+/*
+ * The subcommands of `trishake`, and the few helpers they share for the
+ * command line. Every entry point takes argv[0] = the subcommand's name
+ * ("predict") and returns a tsc_exit status (trishake/client.h); "--help"
+ * prints the command's help on stdout and returns TSC_EXIT_OK.
+ */
+#ifndef TRISHAKE_COMMANDS_H
+#define TRISHAKE_COMMANDS_H
+
+#include "trishake/client.h"
+#include "trishake/model.h"
+
+int tsc_cmd_predict(int argc, char **argv);
+int tsc_cmd_robot(int argc, char **argv);
+
+#ifdef TRISHAKE_HAVE_DDS
+/* Written by the DDS engineer (cmd_submit.c, ...); built and this macro
+ * defined in the marked block of clients/trishake/CMakeLists.txt. */
+int tsc_cmd_submit(int argc, char **argv);
+int tsc_cmd_monitor(int argc, char **argv);
+int tsc_cmd_status(int argc, char **argv);
+int tsc_cmd_abort(int argc, char **argv);
+#endif
+
+/* Prints "trishake <cmd>: <message>\n" on stderr: every error a command
+ * reports is this one line. */
+void tsc_cli_error(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* Reports getopt_long's '?' (unknown option) or ':' (missing argument)
+ * return `c` for the argv it was parsing (call right after, optind intact;
+ * the optstring must start with ':'). Returns TSC_EXIT_USAGE. */
+int tsc_cli_bad_option(const char *cmd, int c, char **argv);
+
+/* Loads the robot file `path` (NULL: tsk_robot_default()) and builds its
+ * model. Returns TSC_EXIT_OK, TSC_EXIT_ERROR (file unreadable) or
+ * TSC_EXIT_USAGE (bad content), having printed the error for `cmd`. */
+int tsc_cli_load_model(const char *cmd, const char *path, tsk_model *model);
+
+#endif
