@@ -32,6 +32,7 @@ include(CTest)
 
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(records)
 add_subdirectory(clients)
 if(BUILD_TESTING)
   add_subdirectory(tests)
