@@ -6,7 +6,6 @@ pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 
 add_library(trishake_io STATIC
   src/errors.c
-  src/diag.c
   src/json_load.c
   src/json_fields.c
   src/robot_read.c

@@ -4,8 +4,6 @@
 
 #include "trishake/io.h"
 
-/* Formats a one-line message into diag (if not NULL) and returns err. */
-int tsio__fail(tsk_diag *diag, int err, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* The robot file's scalar fields, in tsk_robot order: one list that drives
  * the reader, the writer and the reader's list of known keys, so the three

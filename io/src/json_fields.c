@@ -24,7 +24,7 @@ int tsio_json_fail(const tsio_json_ctx *c, const char *key, const char *fmt, ...
   const char *dot = c->path[0] && key ? "." : "";
   const char *k = key ? key : "";
   const char *sep = c->path[0] || key ? ": " : "";
-  return tsio__fail(c->diag, TSK_EINVAL, "%s: %s%s%s%s%s", c->source, c->path, dot, k, sep, what);
+  return tsk_diag_fail(c->diag, TSK_EINVAL, "%s: %s%s%s%s%s", c->source, c->path, dot, k, sep, what);
 }
 
 /* What a value is, for "must be a number, got string". */

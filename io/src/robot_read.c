@@ -44,7 +44,7 @@ static int tsio__robot_from_json(const char *source, json_t *root, tsk_robot *ou
   if (rc) return rc;
   tsk_diag why;
   rc = tsk_robot_validate(&r, &why);
-  if (rc) return tsio__fail(diag, rc, "%s: %s", c.source, why.msg);
+  if (rc) return tsk_diag_fail(diag, rc, "%s: %s", c.source, why.msg);
   *out = r;
   return TSK_OK;
 }

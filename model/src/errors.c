@@ -29,7 +29,7 @@ const char *tsk_err_name(int err) {
   return "TSK_UNKNOWN";
 }
 
-int tsk__fail(tsk_diag *diag, int err, const char *fmt, ...) {
+int tsk_diag_fail(tsk_diag *diag, int err, const char *fmt, ...) {
   if (diag) {
     va_list ap;
     va_start(ap, fmt);

@@ -18,14 +18,14 @@ static double tsk__max_abs3(const double v[3]) {
 int tsk_forward_displacement(const tsk_model *m, const double rho_m[3], const double p_guess[3],
                              tsk_posture *out, tsk_diag *diag) {
   if (!isfinite(rho_m[0]) || !isfinite(rho_m[1]) || !isfinite(rho_m[2]))
-    return tsk__fail(diag, TSK_EINVAL, "rho: not finite (%g, %g, %g m)", rho_m[0], rho_m[1],
+    return tsk_diag_fail(diag, TSK_EINVAL, "rho: not finite (%g, %g, %g m)", rho_m[0], rho_m[1],
                      rho_m[2]);
   double p[3] = {0, 0, 0};
   if (p_guess)
     for (int i = 0; i < 3; i++) p[i] = p_guess[i];
   tsk_diag why;
   int err = tsk_posture_solve(m, p, out, &why);
-  if (err) return tsk__fail(diag, err, "forward displacement: starting pose: %s", why.msg);
+  if (err) return tsk_diag_fail(diag, err, "forward displacement: starting pose: %s", why.msg);
 
   double res[3];
   for (int i = 0; i < 3; i++) res[i] = out->rho_m[i] - rho_m[i];
@@ -55,13 +55,13 @@ int tsk_forward_displacement(const tsk_model *m, const double rho_m[3], const do
       }
     }
     if (h == TSK__FD_MAX_HALVINGS)
-      return tsk__fail(diag, TSK_ENOASSEMBLY,
+      return tsk_diag_fail(diag, TSK_ENOASSEMBLY,
                        "forward displacement: no pose gives rho = (%.6g, %.6g, %.6g) m (stuck "
                        "%.3g m away at theta %.6g rad, x %.6g m, y %.6g m)",
                        rho_m[0], rho_m[1], rho_m[2], norm, p[0], p[1], p[2]);
   }
   if (tsk__max_abs3(res) <= TSK__FD_TOL_M) return TSK_OK;
-  return tsk__fail(diag, TSK_ENOCONVERGE,
+  return tsk_diag_fail(diag, TSK_ENOCONVERGE,
                    "forward displacement: no convergence in %d iterations (residual %.3g m)",
                    TSK__FD_MAX_ITER, tsk__max_abs3(res));
 }
@@ -82,7 +82,7 @@ static int tsk__fd_deriv(const tsk_model *m, const double p[3], const double pd[
   tsk__mulv3(C, rt.u, cu);
   for (int k = 0; k < 3; k++) rhs[k] = tau[k] - cu[k] - tp[k];
   err = tsk__solve_spd3(I, rhs, ud);
-  if (err) return tsk__fail(diag, err, "forward dynamics: I(q) is not positive definite");
+  if (err) return tsk_diag_fail(diag, err, "forward dynamics: I(q) is not positive definite");
   double t[3];
   for (int k = 0; k < 3; k++) t[k] = pos.cos_phi_a[k] * ud[k] - rt.bias[k];
   tsk__mulv3(pos.Hinv, t, dpd);
@@ -94,10 +94,10 @@ int tsk_forward_dynamics_step(const tsk_model *m, tsk_state *s, const double tau
                               const double tau_mid_N[3], const double tau1_N[3], double dt_s,
                               tsk_diag *diag) {
   if (!(dt_s > 0.0) || !isfinite(dt_s))
-    return tsk__fail(diag, TSK_EINVAL, "dt_s: must be finite and > 0, got %g", dt_s);
+    return tsk_diag_fail(diag, TSK_EINVAL, "dt_s: must be finite and > 0, got %g", dt_s);
   for (int k = 0; k < 3; k++)
     if (!isfinite(tau0_N[k]) || !isfinite(tau_mid_N[k]) || !isfinite(tau1_N[k]))
-      return tsk__fail(diag, TSK_EINVAL, "tau%d: not finite", k + 1);
+      return tsk_diag_fail(diag, TSK_EINVAL, "tau%d: not finite", k + 1);
   /* classical RK4 on y = [p, pdot] */
   double k1p[3], k1v[3], k2p[3], k2v[3], k3p[3], k3v[3], k4p[3], k4v[3], p[3], v[3];
   int err = tsk__fd_deriv(m, s->p, s->pdot, tau0_N, k1p, k1v, diag);

@@ -41,8 +41,5 @@ int tsk__solve_spd3(const double a[3][3], const double b[3], double x[3]);
 /* Inertia dyad diagonal [I, m, m] of body i (0-2 sliders, 3-5 links, 6 platform). */
 void tsk__body_dyad(const tsk_robot *r, int body, double m[3]);
 
-/* Formats a message into diag (if not NULL) and returns err. */
-int tsk__fail(tsk_diag *diag, int err, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
 
 #endif

@@ -22,7 +22,7 @@ static double tsk__frobenius_cond(const double H[3][3], const double Hinv[3][3],
 
 int tsk_posture_solve(const tsk_model *m, const double p[3], tsk_posture *out, tsk_diag *diag) {
   if (!isfinite(p[0]) || !isfinite(p[1]) || !isfinite(p[2]))
-    return tsk__fail(diag, TSK_EINVAL, "pose: not finite (theta %g rad, x %g m, y %g m)", p[0],
+    return tsk_diag_fail(diag, TSK_EINVAL, "pose: not finite (theta %g rad, x %g m, y %g m)", p[0],
                      p[1], p[2]);
   const double l = m->robot.link_length_m;
   const double ct = cos(p[0]), st = sin(p[0]);
@@ -45,7 +45,7 @@ int tsk_posture_solve(const tsk_model *m, const double p[3], tsk_posture *out, t
     const double d = tsk__dot2(n, rel);
     const double s = d / l;
     if (!(fabs(s) < TSK__REACH_MAX))
-      return tsk__fail(diag, TSK_EWORKSPACE,
+      return tsk_diag_fail(diag, TSK_EWORKSPACE,
                        "limb %d cannot reach its rail: vertex %.6g m from it, link %.6g m "
                        "(pose theta %.6g rad, x %.6g m, y %.6g m)",
                        j + 1, d, l, p[0], p[1], p[2]);
@@ -66,7 +66,7 @@ int tsk_posture_solve(const tsk_model *m, const double p[3], tsk_posture *out, t
   }
   const double det = tsk__inv3(out->H, out->Hinv);
   if (det == 0.0)
-    return tsk__fail(diag, TSK_ESINGULAR,
+    return tsk_diag_fail(diag, TSK_ESINGULAR,
                      "parallel singularity: H is singular (pose theta %.6g rad, x %.6g m, y %.6g m)",
                      p[0], p[1], p[2]);
   out->cond_h = tsk__frobenius_cond(out->H, out->Hinv, m->r_m);

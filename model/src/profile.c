@@ -7,37 +7,37 @@
 static const char *const tsk__axis_name[3] = {"theta", "x", "y"};
 
 int tsk_profile_validate(const tsk_profile *pr, tsk_diag *diag) {
-  if (!pr) return tsk__fail(diag, TSK_EINVAL, "profile: NULL");
+  if (!pr) return tsk_diag_fail(diag, TSK_EINVAL, "profile: NULL");
   if (!isfinite(pr->duration_s) || pr->duration_s < 0.0)
-    return tsk__fail(diag, TSK_EINVAL, "duration_s: must be finite and >= 0, got %g",
+    return tsk_diag_fail(diag, TSK_EINVAL, "duration_s: must be finite and >= 0, got %g",
                      pr->duration_s);
   if (!isfinite(pr->ramp_s) || pr->ramp_s < 0.0)
-    return tsk__fail(diag, TSK_EINVAL, "ramp_s: must be finite and >= 0, got %g", pr->ramp_s);
+    return tsk_diag_fail(diag, TSK_EINVAL, "ramp_s: must be finite and >= 0, got %g", pr->ramp_s);
   if (2.0 * pr->ramp_s > pr->duration_s)
-    return tsk__fail(diag, TSK_EINVAL,
+    return tsk_diag_fail(diag, TSK_EINVAL,
                      "ramp_s: two ramps of %g s do not fit in a duration of %g s", pr->ramp_s,
                      pr->duration_s);
   for (int a = 0; a < 3; a++) {
     const tsk_axis *ax = &pr->axis[a];
     const char *an = tsk__axis_name[a];
     if (!isfinite(ax->offset))
-      return tsk__fail(diag, TSK_EINVAL, "%s.offset: must be finite, got %g", an, ax->offset);
+      return tsk_diag_fail(diag, TSK_EINVAL, "%s.offset: must be finite, got %g", an, ax->offset);
     if (ax->n_harm > TSK_MAX_HARMONICS)
-      return tsk__fail(diag, TSK_ERANGE, "%s.harmonics: %zu harmonics, at most %d", an,
+      return tsk_diag_fail(diag, TSK_ERANGE, "%s.harmonics: %zu harmonics, at most %d", an,
                        ax->n_harm, TSK_MAX_HARMONICS);
     if (ax->n_harm > 0 && !ax->harm)
-      return tsk__fail(diag, TSK_EINVAL, "%s.harmonics: NULL with %zu entries", an, ax->n_harm);
+      return tsk_diag_fail(diag, TSK_EINVAL, "%s.harmonics: NULL with %zu entries", an, ax->n_harm);
     for (size_t i = 0; i < ax->n_harm; i++) {
       const tsk_harmonic *h = &ax->harm[i];
       if (!isfinite(h->amp))
-        return tsk__fail(diag, TSK_EINVAL, "%s.harmonics[%zu].amp: must be finite, got %g", an,
+        return tsk_diag_fail(diag, TSK_EINVAL, "%s.harmonics[%zu].amp: must be finite, got %g", an,
                          i, h->amp);
       if (!isfinite(h->freq_hz) || h->freq_hz < 0.0)
-        return tsk__fail(diag, TSK_EINVAL,
+        return tsk_diag_fail(diag, TSK_EINVAL,
                          "%s.harmonics[%zu].freq_hz: must be finite and >= 0, got %g", an, i,
                          h->freq_hz);
       if (!isfinite(h->phase_rad))
-        return tsk__fail(diag, TSK_EINVAL, "%s.harmonics[%zu].phase_rad: must be finite, got %g",
+        return tsk_diag_fail(diag, TSK_EINVAL, "%s.harmonics[%zu].phase_rad: must be finite, got %g",
                          an, i, h->phase_rad);
     }
   }
@@ -110,16 +110,16 @@ void tsk_profile_eval(const tsk_profile *pr, double t_s, tsk_traj_point *out) {
 
 int tsk_sample_count(double rate_hz, double duration_s, uint64_t *n_out, tsk_diag *diag) {
   if (!isfinite(rate_hz) || !(rate_hz > 0.0))
-    return tsk__fail(diag, TSK_EINVAL, "rate_hz: must be finite and > 0, got %g", rate_hz);
+    return tsk_diag_fail(diag, TSK_EINVAL, "rate_hz: must be finite and > 0, got %g", rate_hz);
   if (!isfinite(duration_s) || duration_s < 0.0)
-    return tsk__fail(diag, TSK_EINVAL, "duration_s: must be finite and >= 0, got %g", duration_s);
+    return tsk_diag_fail(diag, TSK_EINVAL, "duration_s: must be finite and >= 0, got %g", duration_s);
   const double n = round(duration_s * rate_hz);
   if (!(n <= TSK_MAX_SAMPLES))
-    return tsk__fail(diag, TSK_ERANGE,
+    return tsk_diag_fail(diag, TSK_ERANGE,
                      "duration_s: %g s at %g Hz makes %.4g samples, at most %.0f", duration_s,
                      rate_hz, n, TSK_MAX_SAMPLES);
   if (n < 1.0)
-    return tsk__fail(diag, TSK_ERANGE, "duration_s: %g s at %g Hz makes no sample", duration_s,
+    return tsk_diag_fail(diag, TSK_ERANGE, "duration_s: %g s at %g Hz makes no sample", duration_s,
                      rate_hz);
   *n_out = (uint64_t)n;
   return TSK_OK;

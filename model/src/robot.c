@@ -45,7 +45,7 @@ static int tsk__check(double v, enum tsk__rule rule, const char *name, tsk_diag 
   static const char *const what[] = {"finite and > 0", "finite and >= 0", "finite"};
   int ok = isfinite(v) && (rule == FINITE || (rule == POSITIVE ? v > 0.0 : v >= 0.0));
   if (ok) return TSK_OK;
-  return tsk__fail(diag, TSK_EINVAL, "%s: must be %s, got %g", name, what[rule], v);
+  return tsk_diag_fail(diag, TSK_EINVAL, "%s: must be %s, got %g", name, what[rule], v);
 }
 
 /* Everything that follows from the geometry, with rho still measured from
@@ -70,7 +70,7 @@ static void tsk__fill_geometry(tsk_model *m, const tsk_robot *r) {
 }
 
 int tsk_robot_validate(const tsk_robot *r, tsk_diag *diag) {
-  if (!r) return tsk__fail(diag, TSK_EINVAL, "robot: NULL");
+  if (!r) return tsk_diag_fail(diag, TSK_EINVAL, "robot: NULL");
   const struct {
     double v;
     enum tsk__rule rule;
@@ -99,16 +99,16 @@ int tsk_robot_validate(const tsk_robot *r, tsk_diag *diag) {
     if (err) return err;
   }
   if (r->link_com_m > r->link_length_m)
-    return tsk__fail(diag, TSK_EINVAL, "link_com_m: must not exceed link_length_m (%g m), got %g",
+    return tsk_diag_fail(diag, TSK_EINVAL, "link_com_m: must not exceed link_length_m (%g m), got %g",
                      r->link_length_m, r->link_com_m);
   if (r->limits.cos_phi_a_min >= 1.0)
-    return tsk__fail(diag, TSK_EINVAL, "limits.cos_phi_a_min: must be < 1, got %g",
+    return tsk_diag_fail(diag, TSK_EINVAL, "limits.cos_phi_a_min: must be < 1, got %g",
                      r->limits.cos_phi_a_min);
   if (r->limits.cond_h_max < 1.0)
-    return tsk__fail(diag, TSK_EINVAL, "limits.cond_h_max: must be >= 1, got %g",
+    return tsk_diag_fail(diag, TSK_EINVAL, "limits.cond_h_max: must be >= 1, got %g",
                      r->limits.cond_h_max);
   if (r->platform_side_m >= r->base_side_m)
-    return tsk__fail(diag, TSK_EINVAL,
+    return tsk_diag_fail(diag, TSK_EINVAL,
                      "platform_side_m: must be smaller than base_side_m (%g m), got %g",
                      r->base_side_m, r->platform_side_m);
 
@@ -118,7 +118,7 @@ int tsk_robot_validate(const tsk_robot *r, tsk_diag *diag) {
   tsk__fill_geometry(&m, r);
   const double d_ref = (m.R_m - m.r_m) / 2.0;
   if (d_ref >= r->link_length_m)
-    return tsk__fail(diag, TSK_EWORKSPACE,
+    return tsk_diag_fail(diag, TSK_EWORKSPACE,
                      "link_length_m: %g m cannot reach the rails from the reference posture "
                      "(needs > %g m)",
                      r->link_length_m, d_ref);
@@ -126,14 +126,14 @@ int tsk_robot_validate(const tsk_robot *r, tsk_diag *diag) {
   tsk_diag why;
   const double p0[3] = {0, 0, 0};
   int err = tsk_posture_solve(&m, p0, &pos, &why);
-  if (err) return tsk__fail(diag, TSK_EWORKSPACE, "geometry: reference posture: %s", why.msg);
+  if (err) return tsk_diag_fail(diag, TSK_EWORKSPACE, "geometry: reference posture: %s", why.msg);
   if (pos.cos_phi_a[0] < r->limits.cos_phi_a_min)
-    return tsk__fail(diag, TSK_EWORKSPACE,
+    return tsk_diag_fail(diag, TSK_EWORKSPACE,
                      "limits.cos_phi_a_min: the reference posture has cos(phi_A) = %.4g, below "
                      "the margin %g",
                      pos.cos_phi_a[0], r->limits.cos_phi_a_min);
   if (pos.cond_h > r->limits.cond_h_max)
-    return tsk__fail(diag, TSK_EWORKSPACE,
+    return tsk_diag_fail(diag, TSK_EWORKSPACE,
                      "limits.cond_h_max: the reference posture has cond_h = %.4g, above the "
                      "margin %g",
                      pos.cond_h, r->limits.cond_h_max);

@@ -30,7 +30,7 @@ int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz,
     tsk_profile_eval(pr, t_s, &tp);
     tsk_diag why;
     int err = tsk_inverse_dynamics(m, &tp, &out[i], &why);
-    if (err) return tsk__fail(diag, err, "t = %.9g s: %s", t_s, why.msg);
+    if (err) return tsk_diag_fail(diag, err, "t = %.9g s: %s", t_s, why.msg);
     out[i].t_s = t_s;
     if (summary) tsk_summary_add(summary, &m->robot.limits, &out[i]);
   }

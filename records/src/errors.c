@@ -37,12 +37,3 @@ const char *tsr_err_name(int err) {
   return strcmp(name, "TSK_UNKNOWN") != 0 ? name : "TSR_UNKNOWN";
 }
 
-int tsr__fail(tsk_diag *diag, int err, const char *fmt, ...) {
-  if (diag) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(diag->msg, sizeof diag->msg, fmt, ap);
-    va_end(ap);
-  }
-  return err;
-}

@@ -73,7 +73,7 @@ static int tsr__try(tsr__fit_ctx *c, double gain, tsr__trial *t, tsk_diag *diag)
     t->bound = err == TSK_EWORKSPACE ? TSR_BOUND_WORKSPACE : TSR_BOUND_SINGULARITY;
     return TSR_OK;
   }
-  if (err) return tsr__fail(diag, err, "fit: at gain %g: %s", gain, why.msg);
+  if (err) return tsk_diag_fail(diag, err, "fit: at gain %g: %s", gain, why.msg);
   const double allowed = 1.0 - c->opts.margin;
   double worst = allowed;
   static const tsr_bound by_q[3] = {TSR_BOUND_STROKE, TSR_BOUND_SPEED, TSR_BOUND_FORCE};
@@ -94,16 +94,16 @@ static double tsr__max3(const double r[3]) { return fmax(r[0], fmax(r[1], r[2]))
 
 static int tsr__fit_check(const tsk_model *model, tsr_evaluator *ev, const tsr_fit_opts *o,
                           tsr_fit_result *res, tsk_diag *diag) {
-  if (!model || !ev || !res) return tsr__fail(diag, TSR_EINVAL, "fit: NULL argument");
+  if (!model || !ev || !res) return tsk_diag_fail(diag, TSR_EINVAL, "fit: NULL argument");
   if (!(o->margin >= 0.0 && o->margin < 1.0))
-    return tsr__fail(diag, TSR_EINVAL, "fit: margin must be in [0, 1), got %g", o->margin);
+    return tsk_diag_fail(diag, TSR_EINVAL, "fit: margin must be in [0, 1), got %g", o->margin);
   if (!isfinite(o->rate_hz) || !(o->rate_hz > 0.0))
-    return tsr__fail(diag, TSR_EINVAL, "fit: rate_hz must be finite and > 0, got %g", o->rate_hz);
+    return tsk_diag_fail(diag, TSR_EINVAL, "fit: rate_hz must be finite and > 0, got %g", o->rate_hz);
   if (!(o->rel_tol > 0.0 && o->rel_tol < 1.0))
-    return tsr__fail(diag, TSR_EINVAL, "fit: rel_tol must be in (0, 1), got %g", o->rel_tol);
+    return tsk_diag_fail(diag, TSR_EINVAL, "fit: rel_tol must be in (0, 1), got %g", o->rel_tol);
   if (!isfinite(o->gain_max) || !(o->gain_max > 0.0))
-    return tsr__fail(diag, TSR_EINVAL, "fit: gain_max must be finite and > 0, got %g", o->gain_max);
-  if (o->max_iter < 1) return tsr__fail(diag, TSR_EINVAL, "fit: max_iter must be >= 1");
+    return tsk_diag_fail(diag, TSR_EINVAL, "fit: gain_max must be finite and > 0, got %g", o->gain_max);
+  if (o->max_iter < 1) return tsk_diag_fail(diag, TSR_EINVAL, "fit: max_iter must be >= 1");
   return TSR_OK;
 }
 
@@ -119,7 +119,7 @@ static int tsr__fit_setup(tsr__fit_ctx *c, const tsk_profile *profile, tsk_diag 
   if (err) return err;
   c->n_samples += 1; /* t = 0 .. duration, both ends */
   c->buf = malloc(TSR__BLOCK * sizeof *c->buf);
-  return c->buf ? TSR_OK : tsr__fail(diag, TSR_ENOMEM, "fit: out of memory");
+  return c->buf ? TSR_OK : tsk_diag_fail(diag, TSR_ENOMEM, "fit: out of memory");
 }
 
 /* Linear estimate of the gain that brings the worst ratio to `allowed`, or
@@ -146,7 +146,7 @@ static int tsr__find_lo(tsr__fit_ctx *c, tsr__trial *lo, tsr__trial *hi, int *ha
       err = tsr__try(c, 0.0, &zero, diag);
       if (err) return err;
       if (!zero.feasible)
-        return tsr__fail(diag, TSR_ENOFIT, "fit: the profile breaks the limits (%s) at gain 0",
+        return tsk_diag_fail(diag, TSR_ENOFIT, "fit: the profile breaks the limits (%s) at gain 0",
                          tsr_bound_name((*hi = zero).bound));
     }
     if (!*have_hi || lo->gain < hi->gain) *hi = *lo;
@@ -154,7 +154,7 @@ static int tsr__find_lo(tsr__fit_ctx *c, tsr__trial *lo, tsr__trial *hi, int *ha
     const double est = tsr__estimate(lo, allowed);
     g = (isfinite(est) && est < g) ? est * (1.0 - 2.0 * tol) : 0.5 * g;
     if (g < 1e-12 * c->opts.gain_max || c->iterations >= c->opts.max_iter)
-      return tsr__fail(diag, TSR_ENOFIT, "fit: no gain down to %.3g keeps within the limits (%s)",
+      return tsk_diag_fail(diag, TSR_ENOFIT, "fit: no gain down to %.3g keeps within the limits (%s)",
                        g, tsr_bound_name(hi->bound));
   }
 }

@@ -16,7 +16,6 @@
 #endif
 
 /* Writes a message into diag (may be NULL) and returns err. */
-int tsr__fail(tsk_diag *diag, int err, const char *fmt, ...) TSR__PRINTF(3, 4);
 
 /* ---- lines.c: a line reader that counts lines and refuses odd input ---- */
 enum { TSR__LINE_MAX = 4096 };

@@ -4,7 +4,7 @@
 
 int tsr_load_motion(const char *path, int axis, const tsr_process_opts *opts, tsr_record **disp,
                     tsk_diag *diag) {
-  if (!disp) return tsr__fail(diag, TSR_EINVAL, "load: NULL output");
+  if (!disp) return tsk_diag_fail(diag, TSR_EINVAL, "load: NULL output");
   *disp = NULL;
   tsr_record *rec = NULL;
   int err = tsr_read_file(path, axis, &rec, diag);

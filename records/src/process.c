@@ -13,25 +13,25 @@ tsr_process_opts tsr_process_defaults(void) {
 }
 
 static int tsr__process_check(const tsr_record *acc, const tsr_process_opts *o, tsk_diag *diag) {
-  if (!acc) return tsr__fail(diag, TSR_EINVAL, "process: NULL record");
+  if (!acc) return tsk_diag_fail(diag, TSR_EINVAL, "process: NULL record");
   if (acc->kind != TSR_ACCELERATION)
-    return tsr__fail(diag, TSR_EINVAL, "process: \"%.60s\" is not an acceleration record",
+    return tsk_diag_fail(diag, TSR_EINVAL, "process: \"%.60s\" is not an acceleration record",
                      acc->name);
   const double nyquist_hz = 0.5 / acc->dt_s;
   if (!isfinite(o->corner_hz) || !(o->corner_hz > 0.0) || !(o->corner_hz < 0.5 * nyquist_hz))
-    return tsr__fail(diag, TSR_EINVAL,
+    return tsk_diag_fail(diag, TSR_EINVAL,
                      "process: corner_hz must be > 0 and < %g (Nyquist/2), got %g",
                      0.5 * nyquist_hz, o->corner_hz);
   if (o->order < 1 || o->order > 16)
-    return tsr__fail(diag, TSR_EINVAL, "process: order must be 1 to 16, got %d", o->order);
+    return tsk_diag_fail(diag, TSR_EINVAL, "process: order must be 1 to 16, got %d", o->order);
   if (!isfinite(o->taper_s) || o->taper_s < 0.0)
-    return tsr__fail(diag, TSR_EINVAL, "process: taper_s must be finite and >= 0, got %g",
+    return tsk_diag_fail(diag, TSR_EINVAL, "process: taper_s must be finite and >= 0, got %g",
                      o->taper_s);
   if (!isfinite(o->rest_taper_s) || o->rest_taper_s < 0.0)
-    return tsr__fail(diag, TSR_EINVAL, "process: rest_taper_s must be finite and >= 0, got %g",
+    return tsk_diag_fail(diag, TSR_EINVAL, "process: rest_taper_s must be finite and >= 0, got %g",
                      o->rest_taper_s);
   if (!isfinite(o->pad_s) || o->pad_s > 1e6)
-    return tsr__fail(diag, TSR_EINVAL, "process: pad_s must be finite and <= 1e6, got %g",
+    return tsk_diag_fail(diag, TSR_EINVAL, "process: pad_s must be finite and <= 1e6, got %g",
                      o->pad_s);
   return TSR_OK;
 }
@@ -44,7 +44,7 @@ static size_t tsr__taper_samples(double span_s, double dt_s, size_t n) {
 
 int tsr_process(const tsr_record *acc, const tsr_process_opts *opts, tsr_record **disp_out,
                 tsk_diag *diag) {
-  if (!disp_out) return tsr__fail(diag, TSR_EINVAL, "process: NULL output");
+  if (!disp_out) return tsk_diag_fail(diag, TSR_EINVAL, "process: NULL output");
   *disp_out = NULL;
   const tsr_process_opts o = opts ? *opts : tsr_process_defaults();
   int err = tsr__process_check(acc, &o, diag);
@@ -55,13 +55,13 @@ int tsr_process(const tsr_record *acc, const tsr_process_opts *opts, tsr_record 
   const size_t nfft =
       pad < TSR__NFFT_MAX ? tsr__pow2_at_least(n + 2 * (size_t)pad, TSR__NFFT_MAX) : 0;
   if (nfft == 0)
-    return tsr__fail(diag, TSR_ERANGE, "process: %zu samples + 2 x %.0f of padding exceed %d", n,
+    return tsk_diag_fail(diag, TSR_ERANGE, "process: %zu samples + 2 x %.0f of padding exceed %d", n,
                      pad, TSR__NFFT_MAX);
   double *work = malloc(nfft * sizeof *work), *tmp = malloc(n * sizeof *tmp);
   unsigned axes = 0;
   for (int a = 0; a < 3; a++) axes |= acc->chan[a] ? 1u << a : 0u;
   tsr_record *d = NULL;
-  err = (!work || !tmp) ? tsr__fail(diag, TSR_ENOMEM, "process: out of memory (%zu)", nfft)
+  err = (!work || !tmp) ? tsk_diag_fail(diag, TSR_ENOMEM, "process: out of memory (%zu)", nfft)
                         : tsr_record_create(n, acc->dt_s, TSR_DISPLACEMENT, axes, &d, diag);
   for (int a = 0; a < 3 && !err; a++) {
     if (!acc->chan[a]) continue;
@@ -70,7 +70,7 @@ int tsr_process(const tsr_record *acc, const tsr_process_opts *opts, tsr_record 
     tsr__cosine_taper(tmp, n, tsr__taper_samples(o.taper_s, acc->dt_s, n));
     err = tsr__highpass_double_integrate(tmp, n, (size_t)pad, acc->dt_s, o.corner_hz, o.order, work,
                                          nfft, d->chan[a]);
-    if (err) tsr__fail(diag, err, "process: GSL FFT of %zu points failed", nfft);
+    if (err) tsk_diag_fail(diag, err, "process: GSL FFT of %zu points failed", nfft);
     tsr__rest_taper(d->chan[a], n, tsr__taper_samples(o.rest_taper_s, acc->dt_s, n));
   }
   free(work);

@@ -126,11 +126,11 @@ static int tsr__at2_header(tsr__lines *lr, char title[], size_t title_size, tsr_
 }
 
 int tsr_read_at2_stream(FILE *in, const char *label, int axis, tsr_record **out, tsk_diag *diag) {
-  if (!out) return tsr__fail(diag, TSR_EINVAL, "read: NULL output");
+  if (!out) return tsk_diag_fail(diag, TSR_EINVAL, "read: NULL output");
   *out = NULL;
-  if (!in || !label) return tsr__fail(diag, TSR_EINVAL, "read: NULL stream or label");
+  if (!in || !label) return tsk_diag_fail(diag, TSR_EINVAL, "read: NULL stream or label");
   if (!tsr__axis_ok(axis))
-    return tsr__fail(diag, TSR_EINVAL, "%s: axis %d, need TSK_AXIS_THETA, _X or _Y", label, axis);
+    return tsk_diag_fail(diag, TSR_EINVAL, "%s: axis %d, need TSK_AXIS_THETA, _X or _Y", label, axis);
   tsr__lines lr = {.in = in, .label = label};
   char title[sizeof((tsr_record *)0)->name];
   tsr_kind kind = TSR_ACCELERATION;

@@ -137,9 +137,9 @@ static int tsr__csv_record(const tsr__csv *csv, double dt_s, const char *label, 
 }
 
 int tsr_read_csv_stream(FILE *in, const char *label, tsr_record **out, tsk_diag *diag) {
-  if (!out) return tsr__fail(diag, TSR_EINVAL, "read: NULL output");
+  if (!out) return tsk_diag_fail(diag, TSR_EINVAL, "read: NULL output");
   *out = NULL;
-  if (!in || !label) return tsr__fail(diag, TSR_EINVAL, "read: NULL stream or label");
+  if (!in || !label) return tsk_diag_fail(diag, TSR_EINVAL, "read: NULL stream or label");
   tsr__lines lr = {.in = in, .label = label};
   tsr__csv csv = {0};
   int err = tsr__csv_header(&lr, &csv, diag);

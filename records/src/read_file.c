@@ -16,9 +16,9 @@ static int tsr__csv_reader(FILE *in, const char *label, int axis, tsr_record **o
 static int tsr__read_path(const char *path, int axis, tsr__stream_reader reader, tsr_record **out,
                           tsk_diag *diag) {
   if (out) *out = NULL;
-  if (!path) return tsr__fail(diag, TSR_EINVAL, "read: NULL path");
+  if (!path) return tsk_diag_fail(diag, TSR_EINVAL, "read: NULL path");
   FILE *in = fopen(path, "rb");
-  if (!in) return tsr__fail(diag, TSR_EIO, "%s: cannot open: %s", path, strerror(errno));
+  if (!in) return tsk_diag_fail(diag, TSR_EIO, "%s: cannot open: %s", path, strerror(errno));
   const int err = reader(in, path, axis, out, diag);
   fclose(in);
   return err;

@@ -16,22 +16,22 @@ const char *tsr__axis_name(int axis) {
 
 int tsr_record_create(size_t n, double dt_s, tsr_kind kind, unsigned axes, tsr_record **out,
                       tsk_diag *diag) {
-  if (!out) return tsr__fail(diag, TSR_EINVAL, "record: NULL output");
+  if (!out) return tsk_diag_fail(diag, TSR_EINVAL, "record: NULL output");
   *out = NULL;
   if (n < 2 || n > TSR_MAX_SAMPLES)
-    return tsr__fail(diag, n < 2 ? TSR_EINVAL : TSR_ERANGE, "record: %zu samples, need 2 to %u", n,
+    return tsk_diag_fail(diag, n < 2 ? TSR_EINVAL : TSR_ERANGE, "record: %zu samples, need 2 to %u", n,
                      TSR_MAX_SAMPLES);
   if (!isfinite(dt_s) || !(dt_s > 0.0))
-    return tsr__fail(diag, TSR_EINVAL, "record: dt_s must be finite and > 0, got %g", dt_s);
+    return tsk_diag_fail(diag, TSR_EINVAL, "record: dt_s must be finite and > 0, got %g", dt_s);
   if (!isfinite(dt_s * (double)(n - 1)))
-    return tsr__fail(diag, TSR_ERANGE, "record: duration %zu x %g s is not finite", n - 1, dt_s);
+    return tsk_diag_fail(diag, TSR_ERANGE, "record: duration %zu x %g s is not finite", n - 1, dt_s);
   if (kind != TSR_ACCELERATION && kind != TSR_DISPLACEMENT)
-    return tsr__fail(diag, TSR_EINVAL, "record: unknown kind %d", (int)kind);
+    return tsk_diag_fail(diag, TSR_EINVAL, "record: unknown kind %d", (int)kind);
   if (axes == 0 || (axes & ~7u))
-    return tsr__fail(diag, TSR_EINVAL, "record: axes mask 0x%x, need bits of 1 << TSK_AXIS_*",
+    return tsk_diag_fail(diag, TSR_EINVAL, "record: axes mask 0x%x, need bits of 1 << TSK_AXIS_*",
                      axes);
   tsr_record *rec = calloc(1, sizeof *rec);
-  if (!rec) return tsr__fail(diag, TSR_ENOMEM, "record: out of memory");
+  if (!rec) return tsk_diag_fail(diag, TSR_ENOMEM, "record: out of memory");
   rec->kind = kind;
   rec->dt_s = dt_s;
   rec->n = n;
@@ -40,7 +40,7 @@ int tsr_record_create(size_t n, double dt_s, tsr_kind kind, unsigned axes, tsr_r
     rec->chan[a] = calloc(n, sizeof(double));
     if (!rec->chan[a]) {
       tsr_record_free(rec);
-      return tsr__fail(diag, TSR_ENOMEM, "record: out of memory for %zu samples", n);
+      return tsk_diag_fail(diag, TSR_ENOMEM, "record: out of memory for %zu samples", n);
     }
   }
   *out = rec;
@@ -63,7 +63,7 @@ static unsigned tsr__axes_of(const tsr_record *rec) {
 int tsr_record_copy(const tsr_record *rec, tsr_record **out, tsk_diag *diag) {
   if (!rec) {
     if (out) *out = NULL;
-    return tsr__fail(diag, TSR_EINVAL, "record: NULL");
+    return tsk_diag_fail(diag, TSR_EINVAL, "record: NULL");
   }
   int err = tsr_record_create(rec->n, rec->dt_s, rec->kind, tsr__axes_of(rec), out, diag);
   if (err) return err;
@@ -90,18 +90,18 @@ static void tsr__scale_channel(tsr_record *rec, int axis, double factor) {
 
 int tsr_record_scale(tsr_record *rec, double factor, tsk_diag *diag) {
   if (!rec || !isfinite(factor))
-    return tsr__fail(diag, TSR_EINVAL, "scale: factor must be finite, got %g", factor);
+    return tsk_diag_fail(diag, TSR_EINVAL, "scale: factor must be finite, got %g", factor);
   for (int a = 0; a < 3; a++) tsr__scale_channel(rec, a, factor);
   return TSR_OK;
 }
 
 int tsr_record_similitude(tsr_record *rec, double length_factor, tsk_diag *diag) {
   if (!rec || !isfinite(length_factor) || !(length_factor > 0.0))
-    return tsr__fail(diag, TSR_EINVAL, "similitude: length factor must be finite and > 0, got %g",
+    return tsk_diag_fail(diag, TSR_EINVAL, "similitude: length factor must be finite and > 0, got %g",
                      length_factor);
   const double dt_s = rec->dt_s * sqrt(length_factor);
   if (!(dt_s > 0.0) || !isfinite(dt_s * (double)(rec->n - 1)))
-    return tsr__fail(diag, TSR_ERANGE, "similitude: dt %g s x sqrt(%g) is out of range", rec->dt_s,
+    return tsk_diag_fail(diag, TSR_ERANGE, "similitude: dt %g s x sqrt(%g) is out of range", rec->dt_s,
                      length_factor);
   rec->dt_s = dt_s;
   if (rec->kind == TSR_DISPLACEMENT) {

@@ -28,14 +28,14 @@ void tsr_spline_free(tsr_spline *s) {
 }
 
 int tsr_spline_create(const tsr_record *d, tsr_spline **out, tsk_diag *diag) {
-  if (!out) return tsr__fail(diag, TSR_EINVAL, "spline: NULL output");
+  if (!out) return tsk_diag_fail(diag, TSR_EINVAL, "spline: NULL output");
   *out = NULL;
   if (!d || d->kind != TSR_DISPLACEMENT || d->n < 2)
-    return tsr__fail(diag, TSR_EINVAL, "spline: need a displacement record (process it first)");
+    return tsk_diag_fail(diag, TSR_EINVAL, "spline: need a displacement record (process it first)");
   const size_t K = TSR__END_KNOTS, m = d->n + 2 * K;
   tsr_spline *s = calloc(1, sizeof *s);
   double *x = malloc(m * sizeof *x), *y = malloc(m * sizeof *y);
-  int err = (!s || !x || !y) ? tsr__fail(diag, TSR_ENOMEM, "spline: out of memory") : TSR_OK;
+  int err = (!s || !x || !y) ? tsk_diag_fail(diag, TSR_ENOMEM, "spline: out of memory") : TSR_OK;
   if (!err) {
     for (size_t i = 0; i < m; i++) x[i] = ((double)i - (double)K) * d->dt_s;
     s->duration_s = tsr_record_duration_s(d);
@@ -50,7 +50,7 @@ int tsr_spline_create(const tsr_record *d, tsr_spline **out, tsk_diag *diag) {
     s->end_last[a] = v[d->n - 1];
     s->sp[a] = gsl_spline_alloc(gsl_interp_cspline, m);
     if (!s->sp[a] || gsl_spline_init(s->sp[a], x, y, m) != GSL_SUCCESS)
-      err = tsr__fail(diag, TSR_ENOMEM, "spline: GSL cspline of %zu knots failed", m);
+      err = tsk_diag_fail(diag, TSR_ENOMEM, "spline: GSL cspline of %zu knots failed", m);
   }
   free(x);
   free(y);
@@ -65,14 +65,14 @@ int tsr_spline_create(const tsr_record *d, tsr_spline **out, tsk_diag *diag) {
 double tsr_spline_duration_s(const tsr_spline *s) { return s->duration_s; }
 
 int tsr_evaluator_create(const tsr_spline *spline, tsr_evaluator **out, tsk_diag *diag) {
-  if (!out) return tsr__fail(diag, TSR_EINVAL, "evaluator: NULL output");
+  if (!out) return tsk_diag_fail(diag, TSR_EINVAL, "evaluator: NULL output");
   *out = NULL;
-  if (!spline) return tsr__fail(diag, TSR_EINVAL, "evaluator: NULL spline");
+  if (!spline) return tsk_diag_fail(diag, TSR_EINVAL, "evaluator: NULL spline");
   tsr_evaluator *ev = calloc(1, sizeof *ev);
   if (ev) ev->acc = gsl_interp_accel_alloc();
   if (!ev || !ev->acc) {
     free(ev);
-    return tsr__fail(diag, TSR_ENOMEM, "evaluator: out of memory");
+    return tsk_diag_fail(diag, TSR_ENOMEM, "evaluator: out of memory");
   }
   ev->spline = spline;
   ev->gain = 1.0;

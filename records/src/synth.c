@@ -10,30 +10,30 @@
 
 static int tsr__synth_check(const tsr_synth_opts *o, tsk_diag *diag) {
   if (!isfinite(o->dt_s) || !(o->dt_s > 0.0))
-    return tsr__fail(diag, TSR_EINVAL, "synth: dt_s must be finite and > 0, got %g", o->dt_s);
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: dt_s must be finite and > 0, got %g", o->dt_s);
   if (!isfinite(o->duration_s) || !(o->duration_s >= o->dt_s))
-    return tsr__fail(diag, TSR_EINVAL, "synth: duration_s must be finite and >= dt_s, got %g",
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: duration_s must be finite and >= dt_s, got %g",
                      o->duration_s);
   if (!(o->omega_g_radps > 0.0) || !(o->omega_g_radps * o->dt_s < 0.5 * TSR__PI))
-    return tsr__fail(diag, TSR_EINVAL,
+    return tsk_diag_fail(diag, TSR_EINVAL,
                      "synth: omega_g_radps must be > 0 and below half Nyquist (%g), got %g",
                      0.5 * TSR__PI / o->dt_s, o->omega_g_radps);
   if (!(o->zeta_g > 0.0 && o->zeta_g <= 10.0))
-    return tsr__fail(diag, TSR_EINVAL, "synth: zeta_g must be in (0, 10], got %g", o->zeta_g);
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: zeta_g must be in (0, 10], got %g", o->zeta_g);
   if (!isfinite(o->pga_mps2) || o->pga_mps2 < 0.0 ||
       (o->pga_mps2 == 0.0 && !(o->s0_m2ps3 > 0.0 && isfinite(o->s0_m2ps3))))
-    return tsr__fail(diag, TSR_EINVAL,
+    return tsk_diag_fail(diag, TSR_EINVAL,
                      "synth: need pga_mps2 > 0, or pga_mps2 = 0 and finite s0_m2ps3 > 0");
   if (o->envelope < TSR_ENV_SARAGONI_HART || o->envelope > TSR_ENV_NONE)
-    return tsr__fail(diag, TSR_EINVAL, "synth: unknown envelope %d", (int)o->envelope);
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: unknown envelope %d", (int)o->envelope);
   if (!(o->eta > 0.0 && o->eta < 1.0) || !(o->eps > 0.0 && o->eps < 1.0))
-    return tsr__fail(diag, TSR_EINVAL, "synth: eps and eta must be in (0, 1), got %g, %g", o->eps,
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: eps and eta must be in (0, 1), got %g, %g", o->eps,
                      o->eta);
   if (!(o->rise_frac > 0.0 && o->rise_frac < o->strong_frac && o->strong_frac < 1.0))
-    return tsr__fail(diag, TSR_EINVAL, "synth: need 0 < rise_frac < strong_frac < 1, got %g, %g",
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: need 0 < rise_frac < strong_frac < 1, got %g, %g",
                      o->rise_frac, o->strong_frac);
   if (!(round(o->duration_s / o->dt_s) < (double)TSR_MAX_SAMPLES))
-    return tsr__fail(diag, TSR_ERANGE, "synth: %g s at %g s exceeds %u samples", o->duration_s,
+    return tsk_diag_fail(diag, TSR_ERANGE, "synth: %g s at %g s exceeds %u samples", o->duration_s,
                      o->dt_s, TSR_MAX_SAMPLES);
   return TSR_OK;
 }
@@ -71,15 +71,15 @@ static void tsr__kt_run(const tsr_synth_opts *o, const double phi[2][2], const d
 }
 
 int tsr_synth_kanai_tajimi(const tsr_synth_opts *opts, int axis, tsr_record **out, tsk_diag *diag) {
-  if (!out) return tsr__fail(diag, TSR_EINVAL, "synth: NULL output");
+  if (!out) return tsk_diag_fail(diag, TSR_EINVAL, "synth: NULL output");
   *out = NULL;
   const tsr_synth_opts o = opts ? *opts : tsr_synth_defaults();
-  if (!tsr__axis_ok(axis)) return tsr__fail(diag, TSR_EINVAL, "synth: axis %d", axis);
+  if (!tsr__axis_ok(axis)) return tsk_diag_fail(diag, TSR_EINVAL, "synth: axis %d", axis);
   int err = tsr__synth_check(&o, diag);
   if (err) return err;
   double phi[2][2], gam[2];
   if (tsr__kt_step(&o, phi, gam) != TSR_OK)
-    return tsr__fail(diag, TSR_EINVAL, "synth: matrix exponential failed");
+    return tsk_diag_fail(diag, TSR_EINVAL, "synth: matrix exponential failed");
   const size_t n = (size_t)round(o.duration_s / o.dt_s) + 1;
   tsr_record *rec = NULL;
   err = tsr_record_create(n, o.dt_s, TSR_ACCELERATION, 1u << axis, &rec, diag);
@@ -87,7 +87,7 @@ int tsr_synth_kanai_tajimi(const tsr_synth_opts *opts, int axis, tsr_record **ou
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   if (!rng) {
     tsr_record_free(rec);
-    return tsr__fail(diag, TSR_ENOMEM, "synth: out of memory");
+    return tsk_diag_fail(diag, TSR_ENOMEM, "synth: out of memory");
   }
   gsl_rng_set(rng, (unsigned long)o.seed);
   tsr__kt_run(&o, phi, gam, rng, rec->chan[axis], n);

@@ -7,12 +7,12 @@
 /* Stream status after writing: TSR_OK or TSR_EIO naming label. */
 static int tsr__stream_status(FILE *out, const char *label, tsk_diag *diag) {
   if (fflush(out) != 0 || ferror(out))
-    return tsr__fail(diag, TSR_EIO, "%s: write error: %s", label, strerror(errno));
+    return tsk_diag_fail(diag, TSR_EIO, "%s: write error: %s", label, strerror(errno));
   return TSR_OK;
 }
 
 static int tsr__check_record(const tsr_record *rec, FILE *out, const char *label, tsk_diag *diag) {
-  if (!rec || !out || !label) return tsr__fail(diag, TSR_EINVAL, "write: NULL argument");
+  if (!rec || !out || !label) return tsk_diag_fail(diag, TSR_EINVAL, "write: NULL argument");
   return TSR_OK;
 }
 
@@ -21,7 +21,7 @@ int tsr_write_at2_stream(const tsr_record *rec, int axis, FILE *out, const char 
   int err = tsr__check_record(rec, out, label, diag);
   if (err) return err;
   if (!tsr__axis_ok(axis) || !rec->chan[axis])
-    return tsr__fail(diag, TSR_EINVAL, "%s: the record has no %s channel", label,
+    return tsk_diag_fail(diag, TSR_EINVAL, "%s: the record has no %s channel", label,
                      tsr__axis_name(axis));
   const int acc = rec->kind == TSR_ACCELERATION;
   const double from_si = acc ? 1.0 / TSR_G_MPS2 : 100.0;
@@ -63,19 +63,19 @@ int tsr_write_csv_stream(const tsr_record *rec, FILE *out, const char *label, ts
 
 /* Opens path, writes with at2 (axis) or csv (axis < 0), closes. */
 static int tsr__write_path(const tsr_record *rec, int axis, const char *path, tsk_diag *diag) {
-  if (!path) return tsr__fail(diag, TSR_EINVAL, "write: NULL path");
+  if (!path) return tsk_diag_fail(diag, TSR_EINVAL, "write: NULL path");
   FILE *out = fopen(path, "w");
-  if (!out) return tsr__fail(diag, TSR_EIO, "%s: cannot create: %s", path, strerror(errno));
+  if (!out) return tsk_diag_fail(diag, TSR_EIO, "%s: cannot create: %s", path, strerror(errno));
   int err = axis < 0 ? tsr_write_csv_stream(rec, out, path, diag)
                      : tsr_write_at2_stream(rec, axis, out, path, diag);
   if (fclose(out) != 0 && !err)
-    err = tsr__fail(diag, TSR_EIO, "%s: write error: %s", path, strerror(errno));
+    err = tsk_diag_fail(diag, TSR_EIO, "%s: write error: %s", path, strerror(errno));
   if (err) remove(path);
   return err;
 }
 
 int tsr_write_at2(const tsr_record *rec, int axis, const char *path, tsk_diag *diag) {
-  if (!tsr__axis_ok(axis)) return tsr__fail(diag, TSR_EINVAL, "write: axis %d", axis);
+  if (!tsr__axis_ok(axis)) return tsk_diag_fail(diag, TSR_EINVAL, "write: axis %d", axis);
   return tsr__write_path(rec, axis, path, diag);
 }
 

@@ -49,6 +49,15 @@ typedef struct tsk_diag {
   char msg[256];
 } tsk_diag;
 
+/* Formats a one-line message into `diag` (if not NULL; cut at its size) and
+ * returns `err`, so that `return tsk_diag_fail(diag, TSK_EINVAL, "...")`
+ * reports and fails in one step. Every trishake library uses this one. */
+int tsk_diag_fail(tsk_diag *diag, int err, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
 /* ------------------------------------------------------------------------ */
 /* Robot description                                                        */
 
