@@ -1,0 +1,15 @@
+# trishake_ddsclient (prefix tsdc_): the DDS side of every trishake
+# subcommand that talks to a daemon (submit, monitor, status, abort) and of
+# the benchmark. Topics and QoS come from trishake_wire (idl/).
+add_library(trishake_ddsclient STATIC
+  src/session.c
+  src/submit.c
+  src/reassembly.c
+  src/monitor.c
+  src/servers.c
+  src/abort.c
+)
+target_include_directories(trishake_ddsclient PUBLIC include PRIVATE src)
+target_compile_definitions(trishake_ddsclient PRIVATE _POSIX_C_SOURCE=200809L)
+find_package(Threads REQUIRED)
+target_link_libraries(trishake_ddsclient PUBLIC trishake_wire trishake_model Threads::Threads)

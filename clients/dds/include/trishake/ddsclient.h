@@ -1,0 +1,166 @@
+/*
+ * trishake DDS client library (prefix tsdc_): talking to trishaked. One
+ * session = one participant with the topics, readers and writers a command
+ * needs (QoS from trishake_wire, the same the daemon uses).
+ *
+ * Errors: functions that can fail return a tsdc_outcome or a negative value
+ * and write one line into `err` (no trailing newline, no program prefix).
+ * Every wait is bounded by a deadline the caller gives.
+ */
+#ifndef TRISHAKE_DDSCLIENT_H
+#define TRISHAKE_DDSCLIENT_H
+
+#include <signal.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "trishake/model.h"
+#include "trishake/wire.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { TSDC_ID_MAX = 128 };
+
+/* What a session creates. */
+enum {
+  TSDC_USE_SUBMIT = 1,  /* request writer, status and result readers */
+  TSDC_USE_MONITOR = 2, /* bench-state and status readers */
+  TSDC_USE_INFO = 4,    /* server-info reader (always useful: readiness) */
+  TSDC_USE_CONTROL = 8, /* control writer, reply reader */
+};
+
+typedef struct tsdc_session {
+  char bench_id[TSDC_ID_MAX];
+  char client_name[TSDC_ID_MAX];
+  char reply_partition[TSDC_ID_MAX];
+  dds_entity_t pp, topics[TSW_NTOPICS], sub;
+  dds_entity_t wr_request, wr_control;
+  dds_entity_t rd_status, rd_cmd, rd_force, rd_state, rd_info, rd_reply;
+  unsigned id_counter;
+} tsdc_session;
+
+/* Opens a session on `domain` for bench `bench_id`; `client_kind` names the
+ * client in its client_name ("submit" -> "trishake-submit@host:pid").
+ * Returns 0 or -1 with err. */
+int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
+                      const char *client_kind, unsigned use, char *err, size_t err_size);
+/* Deletes the participant (and everything in it). */
+void tsdc_session_close(tsdc_session *s);
+
+/* A fresh id: "<host>-<pid>-<n>-<random>", unique across processes. */
+void tsdc_make_id(tsdc_session *s, char *buf, size_t size);
+
+typedef enum tsdc_outcome {
+  TSDC_OK = 0,       /* done (a predict may still have violations) */
+  TSDC_REJECTED,     /* the server refused it; nothing was sent */
+  TSDC_ABORTED,      /* REQ_ABORTED or REQ_FAILED */
+  TSDC_TIMEOUT,      /* no server, no answer in time, or the server went away */
+  TSDC_ERROR,        /* lost or malformed data, a callback failed, DDS error */
+} tsdc_outcome;
+
+/* What a server says about itself (from its ServerInfo). */
+typedef struct tsdc_server_info {
+  char bench_id[TSDC_ID_MAX], host[256], version[64];
+  uint32_t pid;
+  double started_s, monitor_rate_hz, lead_time_s, default_ramp_s, abort_ramp_s;
+  double max_rate_hz, max_duration_s;
+  uint32_t block_size, queue_max, max_harmonics;
+  tsk_limits limits;
+} tsdc_server_info;
+
+void tsdc_server_info_from_wire(const trishake_ServerInfo *w, tsdc_server_info *out);
+
+/* Waits until the server of the session's bench is known (its ServerInfo
+ * arrived) and, for the parts the session uses, the writers and readers
+ * are matched. Returns TSDC_OK (info filled if not NULL) or TSDC_TIMEOUT. */
+tsdc_outcome tsdc_wait_server(tsdc_session *s, double timeout_s, tsdc_server_info *info,
+                              char *err, size_t err_size);
+
+/* Every ServerInfo on the domain (any bench), waiting up to wait_s for the
+ * first (0: just what is there after a short discovery pause of
+ * settle_s). Calls `each` per server; returns how many, or -1. */
+int tsdc_list_servers(tsdc_session *s, double wait_s, double settle_s,
+                      void (*each)(void *ctx, const tsdc_server_info *info), void *ctx);
+
+/* ------------------------------------------------------------------ */
+/* Submit and collect                                                   */
+
+typedef struct tsdc_submit_opts {
+  trishake_Mode mode;
+  const tsk_profile *profile; /* harmonics only (source must be empty) */
+  double rate_hz;
+  double timeout_s;           /* the whole request, from submission */
+  const char *request_id;     /* NULL: a fresh one */
+} tsdc_submit_opts;
+
+typedef struct tsdc_callbacks {
+  /* Rows in sample order, complete (command and force parts). Non-zero
+   * return: stop with TSDC_ERROR. */
+  int (*rows)(void *ctx, const tsk_sample *s, size_t n);
+  /* Every status of this request, in order of arrival. */
+  void (*status)(void *ctx, const trishake_RequestStatus *st);
+  /* Each CommandBlock as it arrives (CLOCK_MONOTONIC time, s). */
+  void (*block)(void *ctx, uint32_t block_seq, uint64_t first_sample, uint32_t count,
+                double arrival_s);
+  void *ctx;
+} tsdc_callbacks;
+
+typedef struct tsdc_submit_result {
+  char request_id[TSDC_ID_MAX];
+  trishake_RequestState state;
+  trishake_Reason reason;
+  char message[1024];
+  uint64_t samples_total, samples_received;
+  uint32_t n_violations;
+  bool server_ramp;
+  double ramp_s;
+  double submitted_s;   /* CLOCK_MONOTONIC when the request was written */
+  double first_block_s; /* when its first CommandBlock arrived (0: none) */
+  bool complete;        /* every block up to the last arrived, in order */
+} tsdc_submit_result;
+
+/* Submits one request and collects its results: blocks reassembled in
+ * order (CommandBlock + ForceBlock by block_seq; a gap is an error), until
+ * the last block and a final status. The server must be known
+ * (tsdc_wait_server) first. */
+tsdc_outcome tsdc_submit(tsdc_session *s, const tsdc_submit_opts *o, const tsdc_callbacks *cb,
+                         tsdc_submit_result *res, char *err, size_t err_size);
+
+/* ------------------------------------------------------------------ */
+/* Monitor, abort                                                       */
+
+typedef struct tsdc_monitor_callbacks {
+  void (*state)(void *ctx, const trishake_BenchState *st);
+  void (*status)(void *ctx, const trishake_RequestStatus *st);
+  void (*info)(void *ctx, const tsdc_server_info *info);
+  void *ctx;
+} tsdc_monitor_callbacks;
+
+/* Delivers the bench's states and every request status for duration_s
+ * (<= 0: until *stop becomes non-zero; stop may be NULL then only the
+ * duration ends it). */
+tsdc_outcome tsdc_monitor(tsdc_session *s, double duration_s, const volatile sig_atomic_t *stop,
+                          const tsdc_monitor_callbacks *cb, char *err, size_t err_size);
+
+typedef struct tsdc_abort_result {
+  bool ok;
+  uint32_t n_affected;
+  char message[256];
+} tsdc_abort_result;
+
+/* Aborts request_id (NULL or "": everything on the bench) and waits up to
+ * timeout_s for the server's reply. */
+tsdc_outcome tsdc_abort(tsdc_session *s, const char *request_id, double timeout_s,
+                        tsdc_abort_result *res, char *err, size_t err_size);
+
+/* Monotonic clock, s. */
+double tsdc_now_s(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TRISHAKE_DDSCLIENT_H */

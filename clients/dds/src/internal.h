@@ -1,0 +1,21 @@
+#ifndef TSDC_INTERNAL_H
+#define TSDC_INTERNAL_H
+
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "trishake/ddsclient.h"
+
+__attribute__((format(printf, 3, 4))) static inline void tsdc_fail(char *err, size_t size,
+                                                                   const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(err, size, fmt, ap);
+  va_end(ap);
+}
+
+/* Current subscription/publication matched count of a reader/writer (0 on
+ * error). */
+uint32_t tsdc_matched(dds_entity_t e, bool is_writer);
+
+#endif

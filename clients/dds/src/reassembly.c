@@ -1,0 +1,118 @@
+#include "reassembly.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct tsdc_pending {
+  uint32_t seq, count;
+  bool have_cmd, have_force, last;
+  tsk_sample *rows;
+  tsdc_pending *next;
+};
+
+void tsdc_reassembly_init(tsdc_reassembly *r, double rate_hz) {
+  memset(r, 0, sizeof *r);
+  r->rate_hz = rate_hz;
+}
+
+void tsdc_reassembly_fini(tsdc_reassembly *r) {
+  while (r->head) {
+    tsdc_pending *p = r->head;
+    r->head = p->next;
+    free(p->rows);
+    free(p);
+  }
+}
+
+static tsdc_pending *slot(tsdc_reassembly *r, const trishake_BlockHeader *h) {
+  tsdc_pending **pp = &r->head;
+  while (*pp && (*pp)->seq < h->block_seq)
+    pp = &(*pp)->next;
+  if (*pp && (*pp)->seq == h->block_seq)
+    return (*pp)->count == h->count ? *pp : NULL;
+  tsdc_pending *p = calloc(1, sizeof *p);
+  if (!p)
+    return NULL;
+  p->rows = calloc(h->count ? h->count : 1, sizeof *p->rows);
+  if (!p->rows) {
+    free(p);
+    return NULL;
+  }
+  p->seq = h->block_seq;
+  p->count = h->count;
+  p->last = h->last;
+  p->next = *pp;
+  *pp = p;
+  return p;
+}
+
+/* Hands every complete block at the head to the callback, in order. */
+static int emit(tsdc_reassembly *r, const tsdc_callbacks *cb) {
+  while (r->head && r->head->seq == r->next_emit && r->head->have_cmd && r->head->have_force) {
+    tsdc_pending *p = r->head;
+    r->head = p->next;
+    int rc = cb && cb->rows ? cb->rows(cb->ctx, p->rows, p->count) : 0;
+    r->samples += p->count;
+    r->next_emit++;
+    if (p->last)
+      r->complete = true;
+    free(p->rows);
+    free(p);
+    if (rc != 0) {
+      snprintf(r->error, sizeof r->error, "writing the results failed");
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static int accept_header(tsdc_reassembly *r, const trishake_BlockHeader *h, uint32_t *next,
+                         const char *what) {
+  if (r->error[0])
+    return -1;
+  if (h->block_seq != *next) {
+    snprintf(r->error, sizeof r->error, "%s blocks %u..%u of %s were lost (got block %u)", what,
+             (unsigned)*next, (unsigned)h->block_seq - 1u, h->request_id, (unsigned)h->block_seq);
+    return -1;
+  }
+  (*next)++;
+  if (h->last)
+    r->last_seen = true;
+  return 0;
+}
+
+/* The slot of a block whose header and lengths were accepted, or NULL
+ * with r->error set. */
+static tsdc_pending *accept_block(tsdc_reassembly *r, const trishake_BlockHeader *h,
+                                  uint32_t *next, const char *what, int length_check) {
+  if (accept_header(r, h, next, what) < 0 || length_check < 0)
+    return NULL;
+  tsdc_pending *p = slot(r, h);
+  if (!p)
+    snprintf(r->error, sizeof r->error, "block %u: out of memory or count mismatch",
+             (unsigned)h->block_seq);
+  return p;
+}
+
+int tsdc_reassembly_command(tsdc_reassembly *r, const trishake_CommandBlock *b,
+                            const tsdc_callbacks *cb) {
+  tsdc_pending *p = accept_block(r, &b->hdr, &r->next_cmd, "CommandBlock",
+                                 r->error[0] ? -1 : tsw_command_check(b, r->error, sizeof r->error));
+  if (!p)
+    return -1;
+  tsw_command_unpack(b, r->rate_hz, p->rows);
+  p->have_cmd = true;
+  return emit(r, cb);
+}
+
+int tsdc_reassembly_force(tsdc_reassembly *r, const trishake_ForceBlock *b,
+                          const tsdc_callbacks *cb) {
+  tsdc_pending *p = accept_block(r, &b->hdr, &r->next_force, "ForceBlock",
+                                 r->error[0] ? -1 : tsw_force_check(b, r->error, sizeof r->error));
+  if (!p)
+    return -1;
+  tsw_force_unpack(b, p->rows);
+  p->have_force = true;
+  return emit(r, cb);
+}

@@ -1,0 +1,74 @@
+/* Finding servers: ServerInfo is transient-local, so a reader created now
+ * gets the description of every daemon already running. */
+#include <string.h>
+
+#include "internal.h"
+
+/* Reads (does not take) every ServerInfo; calls `each` for those of
+ * `bench` (NULL: all). Returns how many matched. */
+static int scan(tsdc_session *s, const char *bench,
+                void (*each)(void *ctx, const tsdc_server_info *info), void *ctx,
+                tsdc_server_info *first) {
+  enum { N = 32 };
+  void *samples[N] = {NULL};
+  dds_sample_info_t infos[N];
+  dds_return_t n = dds_read(s->rd_info, samples, infos, N, N);
+  if (n <= 0)
+    return 0;
+  int found = 0;
+  for (dds_return_t i = 0; i < n; i++) {
+    const trishake_ServerInfo *w = samples[i];
+    if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE)
+      continue;
+    if (bench && strcmp(w->bench_id, bench) != 0)
+      continue;
+    tsdc_server_info info;
+    tsdc_server_info_from_wire(w, &info);
+    if (found == 0 && first)
+      *first = info;
+    if (each)
+      each(ctx, &info);
+    found++;
+  }
+  dds_return_loan(s->rd_info, samples, n);
+  return found;
+}
+
+static bool endpoints_matched(tsdc_session *s) {
+  if (s->wr_request && (!tsdc_matched(s->wr_request, true) || !tsdc_matched(s->rd_status, false) ||
+                        !tsdc_matched(s->rd_cmd, false) || !tsdc_matched(s->rd_force, false)))
+    return false;
+  if (s->rd_state && !tsdc_matched(s->rd_state, false))
+    return false;
+  if (s->wr_control && (!tsdc_matched(s->wr_control, true) || !tsdc_matched(s->rd_reply, false)))
+    return false;
+  return true;
+}
+
+tsdc_outcome tsdc_wait_server(tsdc_session *s, double timeout_s, tsdc_server_info *info,
+                              char *err, size_t err_size) {
+  double deadline = tsdc_now_s() + timeout_s;
+  for (;;) {
+    if (scan(s, s->bench_id, NULL, NULL, info) > 0 && endpoints_matched(s))
+      return TSDC_OK;
+    if (tsdc_now_s() > deadline) {
+      tsdc_fail(err, err_size, "no server for bench \"%s\" answered within %g s", s->bench_id,
+                timeout_s);
+      return TSDC_TIMEOUT;
+    }
+    dds_sleepfor(DDS_MSECS(5)); /* discovery takes milliseconds; no need to spin */
+  }
+}
+
+int tsdc_list_servers(tsdc_session *s, double wait_s, double settle_s,
+                      void (*each)(void *ctx, const tsdc_server_info *info), void *ctx) {
+  double deadline = tsdc_now_s() + (wait_s > settle_s ? wait_s : settle_s);
+  double settle_until = tsdc_now_s() + settle_s;
+  for (;;) {
+    int n = scan(s, NULL, NULL, NULL, NULL);
+    double now = tsdc_now_s();
+    if ((n > 0 && now >= settle_until) || now > deadline)
+      return scan(s, NULL, each, ctx, NULL);
+    dds_sleepfor(DDS_MSECS(10));
+  }
+}

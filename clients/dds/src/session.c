@@ -1,0 +1,138 @@
+/* A client's participant and its endpoints. */
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "internal.h"
+
+double tsdc_now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+uint32_t tsdc_matched(dds_entity_t e, bool is_writer) {
+  if (is_writer) {
+    dds_publication_matched_status_t st;
+    return dds_get_publication_matched_status(e, &st) < 0 ? 0 : st.current_count;
+  }
+  dds_subscription_matched_status_t st;
+  return dds_get_subscription_matched_status(e, &st) < 0 ? 0 : st.current_count;
+}
+
+static void host_name(char *buf, size_t size) {
+  if (gethostname(buf, size - 1) != 0)
+    snprintf(buf, size, "host");
+  buf[size - 1] = 0;
+}
+
+void tsdc_make_id(tsdc_session *s, char *buf, size_t size) {
+  char host[64];
+  host_name(host, sizeof host);
+  struct timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  /* Time and pid make it unique across processes; the counter within one. */
+  snprintf(buf, size, "%s-%ld-%u-%lx%05lx", host, (long)getpid(), ++s->id_counter,
+           (unsigned long)ts.tv_sec & 0xfffffffful, (unsigned long)(ts.tv_nsec / 10000) & 0xfffff);
+}
+
+static dds_entity_t make_reader(tsdc_session *s, dds_entity_t parent, tsw_topic t) {
+  dds_qos_t *q = tsw_reader_qos(t);
+  dds_entity_t r = dds_create_reader(parent, s->topics[t], q, NULL);
+  dds_delete_qos(q);
+  return r;
+}
+
+static dds_entity_t make_writer(tsdc_session *s, tsw_topic t) {
+  dds_qos_t *q = tsw_writer_qos(t, false);
+  dds_entity_t w = dds_create_writer(s->pp, s->topics[t], q, NULL);
+  dds_delete_qos(q);
+  return w;
+}
+
+#define TRY(expr, what)                                                                           \
+  do {                                                                                            \
+    dds_return_t rc_ = (expr);                                                                    \
+    if (rc_ < 0) {                                                                                \
+      tsdc_fail(err, err_size, "%s: %s", what, dds_strretcode(rc_));                              \
+      tsdc_session_close(s);                                                                      \
+      return -1;                                                                                  \
+    }                                                                                             \
+  } while (0)
+
+int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
+                      const char *client_kind, unsigned use, char *err, size_t err_size) {
+  memset(s, 0, sizeof *s);
+  if (!bench_id || !bench_id[0] || strlen(bench_id) >= TSDC_ID_MAX) {
+    tsdc_fail(err, err_size, "--bench: must be 1 to %d bytes", TSDC_ID_MAX - 1);
+    return -1;
+  }
+  snprintf(s->bench_id, sizeof s->bench_id, "%s", bench_id);
+  char host[64];
+  host_name(host, sizeof host);
+  snprintf(s->client_name, sizeof s->client_name, "trishake-%s@%s:%ld", client_kind, host,
+           (long)getpid());
+  if (use & TSDC_USE_SUBMIT) {
+    char id[96];
+    tsdc_make_id(s, id, sizeof id);
+    snprintf(s->reply_partition, sizeof s->reply_partition, "%s%s", TSW_REPLY_PARTITION_PREFIX,
+             id);
+  }
+  TRY(s->pp = dds_create_participant(domain, NULL, NULL), "creating a DDS participant");
+  TRY(tsw_topics_create(s->pp, s->topics), "creating topics");
+  dds_qos_t *sq = tsw_subscriber_qos(s->reply_partition);
+  s->sub = dds_create_subscriber(s->pp, sq, NULL);
+  dds_delete_qos(sq);
+  TRY(s->sub, "creating a subscriber");
+  TRY(s->rd_info = make_reader(s, s->pp, TSW_SERVER_INFO), "creating the ServerInfo reader");
+  if (use & (TSDC_USE_SUBMIT | TSDC_USE_MONITOR))
+    TRY(s->rd_status = make_reader(s, s->pp, TSW_STATUS), "creating the status reader");
+  if (use & TSDC_USE_SUBMIT) {
+    /* Results readers in our own partition too: the daemon then serves a
+     * predict from writers of ours alone (see server/README.md, "QoS"). */
+    TRY(s->rd_cmd = make_reader(s, s->sub, TSW_COMMAND), "creating the CommandBlock reader");
+    TRY(s->rd_force = make_reader(s, s->sub, TSW_FORCE), "creating the ForceBlock reader");
+    TRY(s->wr_request = make_writer(s, TSW_REQUEST), "creating the request writer");
+  }
+  if (use & TSDC_USE_MONITOR)
+    TRY(s->rd_state = make_reader(s, s->pp, TSW_BENCH_STATE), "creating the BenchState reader");
+  if (use & TSDC_USE_CONTROL) {
+    TRY(s->wr_control = make_writer(s, TSW_CONTROL), "creating the control writer");
+    TRY(s->rd_reply = make_reader(s, s->pp, TSW_CONTROL_REPLY), "creating the reply reader");
+  }
+  return 0;
+}
+
+void tsdc_session_close(tsdc_session *s) {
+  if (s->pp > 0)
+    dds_delete(s->pp);
+  s->pp = 0;
+}
+
+static void copy_str(char *dst, size_t size, const char *src) {
+  snprintf(dst, size, "%s", src ? src : "");
+}
+
+void tsdc_server_info_from_wire(const trishake_ServerInfo *w, tsdc_server_info *o) {
+  memset(o, 0, sizeof *o);
+  copy_str(o->bench_id, sizeof o->bench_id, w->bench_id);
+  copy_str(o->host, sizeof o->host, w->host);
+  copy_str(o->version, sizeof o->version, w->server_version);
+  o->pid = w->pid;
+  o->started_s = w->started_s;
+  o->monitor_rate_hz = w->monitor_rate_hz;
+  o->lead_time_s = w->lead_time_s;
+  o->default_ramp_s = w->default_ramp_s;
+  o->abort_ramp_s = w->abort_ramp_s;
+  o->max_rate_hz = w->max_rate_hz;
+  o->max_duration_s = w->max_duration_s;
+  o->block_size = w->block_size;
+  o->queue_max = w->queue_max;
+  o->max_harmonics = w->max_harmonics;
+  o->limits.stroke_half_m = w->robot.limits.stroke_half_m;
+  o->limits.force_peak_N = w->robot.limits.force_peak_N;
+  o->limits.speed_max_mps = w->robot.limits.speed_max_mps;
+  o->limits.cos_phi_a_min = w->robot.limits.cos_phi_a_min;
+  o->limits.cond_h_max = w->robot.limits.cond_h_max;
+}

@@ -1,0 +1,212 @@
+/* Submit one request and collect what comes back. */
+#include <math.h>
+#include <string.h>
+
+#include "internal.h"
+#include "reassembly.h"
+
+enum { TAKE_MAX = 32 };
+
+typedef struct collect {
+  tsdc_session *s;
+  const tsdc_callbacks *cb;
+  tsdc_submit_result *res;
+  tsdc_reassembly ra;
+  const char *request_id;
+  uint32_t last_seq; /* highest status_seq seen */
+  bool final;        /* a terminal status arrived */
+  uint64_t final_done; /* samples the server says it sent */
+  double final_at_s;
+} collect;
+
+static bool terminal(trishake_RequestState st) {
+  return st == trishake_REQ_REJECTED || st == trishake_REQ_DONE || st == trishake_REQ_ABORTED ||
+         st == trishake_REQ_FAILED;
+}
+
+static bool ours(const collect *c, const char *request_id) {
+  return strcmp(request_id, c->request_id) == 0;
+}
+
+static void on_status(collect *c, const trishake_RequestStatus *st) {
+  /* A duplicate id from someone else is answered on the same instance:
+   * client_name tells whose it is. */
+  if (!ours(c, st->request_id) || strcmp(st->client_name, c->s->client_name) != 0)
+    return;
+  if (st->status_seq <= c->last_seq && !(st->state == trishake_REQ_REJECTED))
+    return; /* already seen (a durable copy) */
+  c->last_seq = st->status_seq;
+  if (c->cb && c->cb->status)
+    c->cb->status(c->cb->ctx, st);
+  tsdc_submit_result *r = c->res;
+  r->state = st->state;
+  r->reason = st->reason;
+  r->samples_total = st->samples_total;
+  r->server_ramp = st->server_ramp;
+  r->ramp_s = st->ramp_s;
+  r->n_violations = st->summary.violations._length;
+  snprintf(r->message, sizeof r->message, "%s", st->message);
+  if (terminal(st->state) && !c->final) {
+    c->final = true;
+    c->final_done = st->samples_done;
+    c->final_at_s = tsdc_now_s();
+  }
+}
+
+/* Takes everything available on one reader; returns -1 on a data error. */
+static int drain(collect *c, dds_entity_t rd, tsw_topic t) {
+  void *samples[TAKE_MAX] = {NULL};
+  dds_sample_info_t infos[TAKE_MAX];
+  int status = 0;
+  for (;;) {
+    dds_return_t n = dds_take(rd, samples, infos, TAKE_MAX, TAKE_MAX);
+    if (n <= 0)
+      break;
+    double now = tsdc_now_s();
+    for (dds_return_t i = 0; i < n && status == 0; i++) {
+      if (!infos[i].valid_data)
+        continue;
+      if (t == TSW_STATUS) {
+        on_status(c, samples[i]);
+      } else if (t == TSW_COMMAND) {
+        const trishake_CommandBlock *b = samples[i];
+        if (!ours(c, b->request_id))
+          continue;
+        if (c->res->first_block_s == 0)
+          c->res->first_block_s = now;
+        if (c->cb && c->cb->block)
+          c->cb->block(c->cb->ctx, b->hdr.block_seq, b->hdr.first_sample, b->hdr.count, now);
+        status = tsdc_reassembly_command(&c->ra, b, c->cb);
+      } else {
+        const trishake_ForceBlock *b = samples[i];
+        if (ours(c, b->request_id))
+          status = tsdc_reassembly_force(&c->ra, b, c->cb);
+      }
+    }
+    dds_return_loan(rd, samples, n);
+    if (status != 0)
+      return -1;
+  }
+  return 0;
+}
+
+static void fill_request(tsdc_session *s, const tsdc_submit_opts *o, const char *id,
+                         trishake_ProfileRequest *rq) {
+  memset(rq, 0, sizeof *rq);
+  rq->bench_id = s->bench_id;
+  rq->request_id = (char *)id;
+  rq->client_name = s->client_name;
+  rq->reply_partition = s->reply_partition;
+  rq->mode = o->mode;
+  rq->rate_hz = o->rate_hz;
+}
+
+static void free_request(trishake_ProfileRequest *rq) {
+  dds_free(rq->theta.harmonics._buffer);
+  dds_free(rq->x.harmonics._buffer);
+  dds_free(rq->y.harmonics._buffer);
+}
+
+/* The loop: until the last block and a final status, or a deadline. */
+static tsdc_outcome wait_done(collect *c, dds_entity_t ws, double deadline, char *err,
+                              size_t err_size) {
+  const double grace_s = 2.0; /* blocks still in flight after a final status */
+  double next_alive_check = tsdc_now_s() + 0.5;
+  for (;;) {
+    dds_return_t n = dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
+    if (n < 0) {
+      tsdc_fail(err, err_size, "waitset: %s", dds_strretcode(n));
+      return TSDC_ERROR;
+    }
+    if (drain(c, c->s->rd_status, TSW_STATUS) < 0 || drain(c, c->s->rd_cmd, TSW_COMMAND) < 0 ||
+        drain(c, c->s->rd_force, TSW_FORCE) < 0) {
+      tsdc_fail(err, err_size, "%s", c->ra.error);
+      return TSDC_ERROR;
+    }
+    double now = tsdc_now_s();
+    trishake_RequestState st = c->res->state;
+    if (c->final && st == trishake_REQ_REJECTED)
+      return TSDC_REJECTED;
+    if (c->final && c->ra.complete)
+      return st == trishake_REQ_DONE ? TSDC_OK : TSDC_ABORTED;
+    /* Stopped early: done once everything the server sent is here. */
+    if (c->final && st != trishake_REQ_DONE && c->ra.samples >= c->final_done &&
+        !c->ra.head)
+      return TSDC_ABORTED;
+    if (c->final && now - c->final_at_s > grace_s) {
+      if (st != trishake_REQ_DONE)
+        return TSDC_ABORTED;
+      tsdc_fail(err, err_size, "request done, but blocks from %u on never arrived",
+                (unsigned)c->ra.next_emit);
+      return TSDC_ERROR;
+    }
+    if (now > next_alive_check) {
+      next_alive_check = now + 0.5;
+      if (tsdc_matched(c->s->rd_status, false) == 0) {
+        /* Gone: what it sent before going may still be in our readers. */
+        if (drain(c, c->s->rd_status, TSW_STATUS) == 0 && drain(c, c->s->rd_cmd, TSW_COMMAND) == 0 &&
+            drain(c, c->s->rd_force, TSW_FORCE) == 0 && c->final) {
+          if (c->res->state != trishake_REQ_DONE)
+            return TSDC_ABORTED; /* it said so before it went */
+          if (c->ra.complete)
+            return TSDC_OK;
+        }
+        tsdc_fail(err, err_size, "the server of bench \"%s\" went away", c->s->bench_id);
+        return TSDC_TIMEOUT;
+      }
+    }
+    if (now > deadline) {
+      tsdc_fail(err, err_size, "no complete answer within %g s (%llu samples received)",
+                deadline - c->res->submitted_s, (unsigned long long)c->ra.samples);
+      return TSDC_TIMEOUT;
+    }
+  }
+}
+
+tsdc_outcome tsdc_submit(tsdc_session *s, const tsdc_submit_opts *o, const tsdc_callbacks *cb,
+                         tsdc_submit_result *res, char *err, size_t err_size) {
+  memset(res, 0, sizeof *res);
+  if (o->request_id)
+    snprintf(res->request_id, sizeof res->request_id, "%s", o->request_id);
+  else
+    tsdc_make_id(s, res->request_id, sizeof res->request_id);
+  trishake_ProfileRequest rq;
+  fill_request(s, o, res->request_id, &rq);
+  if (tsw_request_fill_profile(&rq, o->profile) < 0) {
+    free_request(&rq);
+    tsdc_fail(err, err_size, "out of memory");
+    return TSDC_ERROR;
+  }
+  collect c = {.s = s, .cb = cb, .res = res, .request_id = res->request_id};
+  tsdc_reassembly_init(&c.ra, o->rate_hz);
+  tsdc_outcome out = TSDC_ERROR;
+  dds_entity_t ws = dds_create_waitset(s->pp);
+  dds_entity_t conds[3] = {
+      dds_create_readcondition(s->rd_status, DDS_ANY_STATE),
+      dds_create_readcondition(s->rd_cmd, DDS_ANY_STATE),
+      dds_create_readcondition(s->rd_force, DDS_ANY_STATE),
+  };
+  dds_return_t rc = ws;
+  for (int i = 0; i < 3 && rc >= 0; i++)
+    rc = conds[i] < 0 ? conds[i] : dds_waitset_attach(ws, conds[i], i);
+  if (rc < 0) {
+    tsdc_fail(err, err_size, "waitset: %s", dds_strretcode(rc));
+  } else {
+    res->submitted_s = tsdc_now_s();
+    rc = dds_write(s->wr_request, &rq);
+    if (rc < 0)
+      tsdc_fail(err, err_size, "writing the request: %s", dds_strretcode(rc));
+    else
+      out = wait_done(&c, ws, res->submitted_s + o->timeout_s, err, err_size);
+  }
+  res->samples_received = c.ra.samples;
+  res->complete = c.ra.complete && !c.ra.error[0];
+  for (int i = 0; i < 3; i++)
+    if (conds[i] > 0)
+      dds_delete(conds[i]);
+  if (ws > 0)
+    dds_delete(ws);
+  tsdc_reassembly_fini(&c.ra);
+  free_request(&rq);
+  return out;
+}

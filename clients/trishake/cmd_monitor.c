@@ -1,0 +1,175 @@
+/* trishake monitor: follow a bench's state and its requests' statuses. */
+#include <getopt.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "dds_cli.h"
+
+static const char *const cmd = "monitor";
+
+/* The only global: what the SIGINT/SIGTERM handler sets. */
+static volatile sig_atomic_t stop_requested;
+
+static void on_signal(int sig) {
+  (void)sig;
+  stop_requested = 1;
+}
+
+enum { OPT_DURATION = TSC_DDS_OPT_FIRST_FREE, OPT_CSV };
+
+#define CSV_HEADER                                                                                \
+  "kind,time_s,bench_id,seq,mode,request_id,samples_done,samples_total,queue_length,"            \
+  "x_m,y_m,theta_rad,rho1_m,rho2_m,rho3_m,rhodot1_mps,rhodot2_mps,rhodot3_mps,"                  \
+  "tau1_N,tau2_N,tau3_N,state,reason,status_seq,message\n"
+
+static const char help[] =
+    "usage: trishake monitor [--bench ID] [--domain N] [--duration S] [--csv]\n"
+    "\n"
+    "Follows a bench: its state (as the daemon publishes it, 50 Hz by default), every\n"
+    "request status, and the server description. Runs until --duration S has passed\n"
+    "or Ctrl-C.\n"
+    "\n"
+    "Readable output (default): one line per request status and per server\n"
+    "description, and the bench state once a second (mm, deg, N).\n"
+    "\n"
+    "--csv: one row per event, header first, all SI:\n"
+    "  " CSV_HEADER "  kind = state (a BenchState: seq is BenchState.seq, time_s the daemon's\n"
+    "  monotonic clock, mode BENCH_*), status (a RequestStatus: state REQ_*, reason\n"
+    "  REASON_*, status_seq, message; time_s this monitor's monotonic clock), or\n"
+    "  info (the server description arrived). Fields a kind lacks are empty.\n"
+    "\n" TSC_DDS_HELP "  --duration S      stop after S seconds (default: until Ctrl-C)\n"
+    "  --csv             machine-readable output, see above\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "Exit status: 0 done, 1 error, 2 bad input.\n";
+
+typedef struct ctx {
+  bool csv;
+  double next_line_s;
+  uint64_t states;
+} ctx;
+
+/* Message text for a CSV field: commas and quotes would break the row. */
+static void csv_text(const char *in, char *out, size_t size) {
+  size_t j = 0;
+  for (size_t i = 0; in[i] && j + 1 < size; i++)
+    out[j++] = in[i] == ',' ? ';' : in[i] == '"' || in[i] == '\n' ? ' ' : in[i];
+  out[j] = 0;
+}
+
+static void on_state(void *p, const trishake_BenchState *st) {
+  ctx *c = p;
+  c->states++;
+  if (c->csv) {
+    printf("state,%.6f,%s,%llu,%s,%s,%llu,%llu,%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+           "%.17g,%.17g,%.17g,%.17g,%.17g,,,,\n",
+           st->time_s, st->bench_id, (unsigned long long)st->seq, tsw_bench_mode_name(st->mode),
+           st->request_id, (unsigned long long)st->samples_done,
+           (unsigned long long)st->samples_total, (unsigned)st->queue_length, st->pose[1],
+           st->pose[2], st->pose[0], st->rho_m[0], st->rho_m[1], st->rho_m[2], st->rhodot_mps[0],
+           st->rhodot_mps[1], st->rhodot_mps[2], st->tau_N[0], st->tau_N[1], st->tau_N[2]);
+    return;
+  }
+  double now = tsdc_now_s();
+  if (now < c->next_line_s)
+    return;
+  c->next_line_s = now + 1.0;
+  printf("%s #%llu %-18s %-24s %llu/%llu queue=%u x=%.3f mm y=%.3f mm theta=%.3f deg "
+         "tau=[%.1f %.1f %.1f] N\n",
+         st->bench_id, (unsigned long long)st->seq, tsw_bench_mode_name(st->mode) + 6,
+         st->request_id[0] ? st->request_id : "-", (unsigned long long)st->samples_done,
+         (unsigned long long)st->samples_total, (unsigned)st->queue_length, 1e3 * st->pose[1],
+         1e3 * st->pose[2], st->pose[0] * 57.29577951308232, st->tau_N[0], st->tau_N[1],
+         st->tau_N[2]);
+}
+
+static void on_status(void *p, const trishake_RequestStatus *st) {
+  ctx *c = p;
+  char msg[1024];
+  csv_text(st->message, msg, sizeof msg);
+  if (c->csv)
+    printf("status,%.6f,%s,,%s,%s,%llu,%llu,%u,,,,,,,,,,,,,%s,%s,%u,%s\n", tsdc_now_s(),
+           st->bench_id, st->mode == trishake_MODE_RUN ? "run" : "predict", st->request_id,
+           (unsigned long long)st->samples_done, (unsigned long long)st->samples_total,
+           (unsigned)st->queue_position, tsw_state_name(st->state), tsw_reason_name(st->reason),
+           (unsigned)st->status_seq, msg);
+  else
+    printf("%s %s %s #%u %s%s%s %llu/%llu%s%s\n", st->bench_id, st->request_id,
+           st->mode == trishake_MODE_RUN ? "run" : "predict", (unsigned)st->status_seq,
+           tsw_state_name(st->state) + 4,
+           st->reason != trishake_REASON_NONE ? " " : "",
+           st->reason != trishake_REASON_NONE ? tsw_reason_name(st->reason) + 7 : "",
+           (unsigned long long)st->samples_done, (unsigned long long)st->samples_total,
+           st->message[0] ? ": " : "", st->message);
+  fflush(stdout);
+}
+
+static void on_info(void *p, const tsdc_server_info *i) {
+  ctx *c = p;
+  if (c->csv)
+    printf("info,%.6f,%s,,,,,,%u,,,,,,,,,,,,,,,,host=%s pid=%u version=%s\n", tsdc_now_s(),
+           i->bench_id, (unsigned)i->queue_max, i->host, (unsigned)i->pid, i->version);
+  else
+    printf("%s served by %s pid %u (trishaked %s): block %u, lead %g s, monitor %g Hz\n",
+           i->bench_id, i->host, (unsigned)i->pid, i->version, (unsigned)i->block_size,
+           i->lead_time_s, i->monitor_rate_hz);
+  fflush(stdout);
+}
+
+int tsc_cmd_monitor(int argc, char **argv) {
+  static const struct option longopts[] = {
+      TSC_DDS_LONG_OPTIONS,
+      {"duration", required_argument, NULL, OPT_DURATION},
+      {"csv", no_argument, NULL, OPT_CSV},
+      {"help", no_argument, NULL, 'h'},
+      {NULL, 0, NULL, 0},
+  };
+  tsc_dds_target target;
+  tsc_dds_target_init(&target);
+  double duration_s = 0;
+  ctx cx = {.csv = false, .next_line_s = 0, .states = 0};
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+    int t = tsc_dds_target_opt(&target, cmd, c, optarg);
+    if (t < 0)
+      return TSC_EXIT_USAGE;
+    if (t > 0)
+      continue;
+    if (c == 'h')
+      return fputs(help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
+    if (c == OPT_CSV)
+      cx.csv = true;
+    else if (c == OPT_DURATION) {
+      if (tsc_dds_parse_seconds(cmd, "--duration", optarg, 0.001, &duration_s) < 0)
+        return TSC_EXIT_USAGE;
+    } else {
+      return tsc_cli_bad_option(cmd, c, argv);
+    }
+  }
+  if (tsc_dds_no_operands(cmd, argc, argv) != TSC_EXIT_OK)
+    return TSC_EXIT_USAGE;
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+  tsdc_session s;
+  int st = tsc_dds_open(cmd, &target, TSDC_USE_MONITOR, &s);
+  if (st != TSC_EXIT_OK)
+    return st;
+  if (cx.csv)
+    fputs(CSV_HEADER, stdout);
+  char err[256];
+  tsdc_monitor_callbacks cb = {.state = on_state, .status = on_status, .info = on_info, .ctx = &cx};
+  tsdc_outcome oc = tsdc_monitor(&s, duration_s, &stop_requested, &cb, err, sizeof err);
+  tsdc_session_close(&s);
+  if (oc != TSDC_OK) {
+    tsc_cli_error(cmd, "%s", err);
+    return tsc_dds_exit(oc);
+  }
+  return fflush(stdout) == 0 ? TSC_EXIT_OK : TSC_EXIT_ERROR;
+}

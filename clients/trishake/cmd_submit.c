@@ -1,0 +1,230 @@
+/* trishake submit: send a profile to a daemon (predict or run), write what
+ * comes back as the same CSV as `trishake predict`. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "dds_cli.h"
+
+static const char *const cmd = "submit";
+
+enum { OPT_MODE = TSC_DDS_OPT_FIRST_FREE, OPT_TIMEOUT, OPT_REQUEST_ID };
+
+static const char help[] =
+    "usage: trishake submit [--profile NAME] [--x SPEC]... [--y SPEC]... [--theta SPEC]...\n"
+    "                       [--rate HZ] [--duration S] [--ramp S] [--mode predict|run]\n"
+    "                       [--bench ID] [--domain N] [--timeout S] [--request-id ID]\n"
+    "                       [--out FILE|-]\n"
+    "\n"
+    "Sends a profile to the trishake daemon serving --bench and writes the commands\n"
+    "and forces it returns, one CSV row per sample, exactly as `trishake predict`\n"
+    "writes them. --mode predict (default) computes as fast as this client reads;\n"
+    "--mode run drives the bench in real time (a run without --ramp gets the\n"
+    "server's default ramp, and says so). Progress on stderr when it is a terminal.\n"
+    "\n" TSC_PROFILE_HELP "\n"
+    "Other options:\n"
+    "  --mode MODE       predict or run (default predict)\n" TSC_DDS_HELP
+    "  --timeout S       give up after S seconds (default: 30 + the duration)\n"
+    "  --request-id ID   use this request id (default: a fresh unique one)\n"
+    "  -o, --out FILE    the CSV (FILE.tmp renamed when complete); '-' = stdout\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "Exit status: 0 done, 1 error (lost data, I/O), 2 bad input, 3 a predict broke a\n"
+    "limit (written in full), 5 rejected by the server (its reason on stderr),\n"
+    "6 aborted or failed on the server, 7 timed out or the server was lost.\n";
+
+typedef struct opts {
+  tsc_profile_args profile;
+  tsc_dds_target target;
+  trishake_Mode mode;
+  double timeout_s; /* < 0: default */
+  const char *request_id;
+  const char *out_path;
+  int help;
+} opts;
+
+static int parse(opts *o, int argc, char **argv) {
+  static const struct option longopts[] = {
+      TSC_PROFILE_LONG_OPTIONS,
+      TSC_DDS_LONG_OPTIONS,
+      {"mode", required_argument, NULL, OPT_MODE},
+      {"timeout", required_argument, NULL, OPT_TIMEOUT},
+      {"request-id", required_argument, NULL, OPT_REQUEST_ID},
+      {"out", required_argument, NULL, 'o'},
+      {"help", no_argument, NULL, 'h'},
+      {NULL, 0, NULL, 0},
+  };
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
+    int t = tsc_dds_target_opt(&o->target, cmd, c, optarg);
+    if (t < 0) return TSC_EXIT_USAGE;
+    if (t > 0) continue;
+    switch (c) {
+    case 'h':
+      o->help = 1;
+      break;
+    case 'o':
+      o->out_path = optarg;
+      break;
+    case OPT_MODE:
+      if (strcmp(optarg, "predict") == 0)
+        o->mode = trishake_MODE_PREDICT;
+      else if (strcmp(optarg, "run") == 0)
+        o->mode = trishake_MODE_RUN;
+      else {
+        tsc_cli_error(cmd, "--mode: must be predict or run, got '%s'", optarg);
+        return TSC_EXIT_USAGE;
+      }
+      break;
+    case OPT_TIMEOUT:
+      if (tsc_dds_parse_seconds(cmd, "--timeout", optarg, 0.001, &o->timeout_s) < 0)
+        return TSC_EXIT_USAGE;
+      break;
+    case OPT_REQUEST_ID:
+      if (!optarg[0] || strlen(optarg) >= TSDC_ID_MAX) {
+        tsc_cli_error(cmd, "--request-id: must be 1 to %d bytes", TSDC_ID_MAX - 1);
+        return TSC_EXIT_USAGE;
+      }
+      o->request_id = optarg;
+      break;
+    case '?':
+    case ':':
+      return tsc_cli_bad_option(cmd, c, argv);
+    default: {
+      char err[256];
+      int st = tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
+      if (st != TSC_EXIT_OK) {
+        tsc_cli_error(cmd, "%s", err);
+        return st;
+      }
+    }
+    }
+  }
+  if (tsc_dds_no_operands(cmd, argc, argv) != TSC_EXIT_OK)
+    return TSC_EXIT_USAGE;
+  return TSC_EXIT_OK;
+}
+
+/* What the callbacks write into. */
+typedef struct sink {
+  tsc_output *out;
+  bool header_done, io_error, progress;
+  uint64_t rows, total;
+  const char *state;
+} sink;
+
+static int on_rows(void *ctx, const tsk_sample *s, size_t n) {
+  sink *k = ctx;
+  if ((!k->header_done && tsc_csv_write_header(k->out->f) != 0) ||
+      tsc_csv_write_samples(k->out->f, s, n) != 0) {
+    k->io_error = true;
+    return -1;
+  }
+  k->header_done = true;
+  k->rows += n;
+  if (k->progress)
+    fprintf(stderr, "\r%s: %llu/%llu samples  %-12s", cmd, (unsigned long long)k->rows,
+            (unsigned long long)k->total, k->state);
+  return 0;
+}
+
+static void on_status(void *ctx, const trishake_RequestStatus *st) {
+  sink *k = ctx;
+  k->total = st->samples_total;
+  k->state = tsw_state_name(st->state) + 4; /* "REQ_DONE" -> "DONE" */
+  if (k->progress)
+    fprintf(stderr, "\r%s: %llu/%llu samples  %-12s", cmd, (unsigned long long)k->rows,
+            (unsigned long long)k->total, k->state);
+}
+
+/* Reports the end and returns the exit status. */
+static int report(tsdc_outcome oc, const tsdc_submit_result *res, const sink *k, const char *err) {
+  if (k->progress) fputc('\n', stderr);
+  if (res->server_ramp)
+    fprintf(stderr, "trishake %s: the server applied its default ramp of %g s\n", cmd, res->ramp_s);
+  switch (oc) {
+  case TSDC_OK:
+    if (res->message[0])
+      fprintf(stderr, "trishake %s: %s: %s\n", cmd, res->request_id, res->message);
+    return res->n_violations > 0 ? TSC_EXIT_LIMIT : TSC_EXIT_OK;
+  case TSDC_REJECTED:
+  case TSDC_ABORTED:
+    tsc_cli_error(cmd, "%s %s (%s): %s", res->request_id, tsw_state_name(res->state) + 4,
+                  tsw_reason_name(res->reason) + 7, res->message);
+    return tsc_dds_exit(oc);
+  case TSDC_TIMEOUT:
+  case TSDC_ERROR:
+    tsc_cli_error(cmd, "%s: %s", res->request_id[0] ? res->request_id : "request",
+                  k->io_error ? "writing the CSV failed" : err);
+    break;
+  }
+  return tsc_dds_exit(oc);
+}
+
+static int submit(opts *o, const tsc_profile_view *v) {
+  tsdc_session s;
+  int st = tsc_dds_open(cmd, &o->target, TSDC_USE_SUBMIT, &s);
+  if (st != TSC_EXIT_OK) return st;
+  double timeout = o->timeout_s >= 0 ? o->timeout_s : 30.0 + v->profile.duration_s;
+  double t0 = tsdc_now_s();
+  char err[512] = "";
+  tsdc_outcome oc = tsdc_wait_server(&s, timeout < 10 ? timeout : 10, NULL, err, sizeof err);
+  if (oc != TSDC_OK) {
+    tsc_cli_error(cmd, "%s", err);
+    tsdc_session_close(&s);
+    return tsc_dds_exit(oc);
+  }
+  tsc_output out;
+  st = tsc_output_open(&out, o->out_path, err, sizeof err);
+  if (st != TSC_EXIT_OK) {
+    tsc_cli_error(cmd, "%s", err);
+    tsdc_session_close(&s);
+    return st;
+  }
+  sink k = {.out = &out, .progress = isatty(STDERR_FILENO) != 0, .state = "SUBMITTED"};
+  tsdc_callbacks cb = {.rows = on_rows, .status = on_status, .ctx = &k};
+  tsdc_submit_opts so = {.mode = o->mode,
+                         .profile = &v->profile,
+                         .rate_hz = v->rate_hz,
+                         .timeout_s = timeout - (tsdc_now_s() - t0),
+                         .request_id = o->request_id};
+  tsdc_submit_result res;
+  oc = tsdc_submit(&s, &so, &cb, &res, err, sizeof err);
+  tsdc_session_close(&s);
+  /* Only a complete answer becomes the output file: anything else would
+   * look like a result and is not one. An aborted run that ramped down is
+   * complete: its rows are what the bench did, down to rest. */
+  if (oc == TSDC_OK || (oc == TSDC_ABORTED && res.complete)) {
+    st = tsc_output_commit(&out, err, sizeof err);
+    if (st != TSC_EXIT_OK) {
+      tsc_cli_error(cmd, "%s", err);
+      return st;
+    }
+  } else {
+    tsc_output_discard(&out);
+  }
+  return report(oc, &res, &k, err);
+}
+
+int tsc_cmd_submit(int argc, char **argv) {
+  opts o = {.mode = trishake_MODE_PREDICT, .timeout_s = -1};
+  tsc_profile_args_init(&o.profile);
+  tsc_dds_target_init(&o.target);
+  int st = parse(&o, argc, argv);
+  if (st == TSC_EXIT_OK && o.help) {
+    st = fputs(help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
+  } else if (st == TSC_EXIT_OK) {
+    tsc_profile_view view;
+    char err[256];
+    st = tsc_profile_args_view(&o.profile, &view, err, sizeof err);
+    if (st != TSC_EXIT_OK)
+      tsc_cli_error(cmd, "%s", err);
+    else
+      st = submit(&o, &view);
+  }
+  tsc_profile_args_free(&o.profile);
+  return st;
+}

@@ -1,0 +1,79 @@
+#include "dds_cli.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void tsc_dds_target_init(tsc_dds_target *t) {
+  t->domain = 0;
+  t->bench = "bench-1";
+}
+
+int tsc_dds_target_opt(tsc_dds_target *t, const char *cmd, int c, const char *arg) {
+  if (c == TSC_DDS_OPT_BENCH) {
+    if (!arg[0] || strlen(arg) >= TSDC_ID_MAX) {
+      tsc_cli_error(cmd, "--bench: must be 1 to %d bytes", TSDC_ID_MAX - 1);
+      return -1;
+    }
+    t->bench = arg;
+    return 1;
+  }
+  if (c != TSC_DDS_OPT_DOMAIN) return 0;
+  char *end = NULL;
+  errno = 0;
+  unsigned long v = strtoul(arg, &end, 10);
+  /* Cyclone's default port mapping allows domains 0 .. 232. */
+  if (errno || end == arg || *end || arg[0] == '-' || v > 232) {
+    tsc_cli_error(cmd, "--domain: must be an integer in [0, 232], got '%s'", arg);
+    return -1;
+  }
+  t->domain = (uint32_t)v;
+  return 1;
+}
+
+int tsc_dds_parse_seconds(const char *cmd, const char *opt, const char *arg, double min,
+                          double *out) {
+  char *end = NULL;
+  double v = strtod(arg, &end);
+  if (end == arg || *end || !isfinite(v) || v < min) {
+    tsc_cli_error(cmd, "%s: must be a number of seconds >= %g, got '%s'", opt, min, arg);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int tsc_dds_open(const char *cmd, const tsc_dds_target *t, unsigned use, tsdc_session *s) {
+  char err[256];
+  if (tsdc_session_open(s, t->domain, t->bench, cmd, use, err, sizeof err) < 0) {
+    tsc_cli_error(cmd, "%s", err);
+    return TSC_EXIT_ERROR;
+  }
+  return TSC_EXIT_OK;
+}
+
+int tsc_dds_exit(tsdc_outcome o) {
+  switch (o) {
+  case TSDC_OK:
+    return TSC_EXIT_OK;
+  case TSDC_REJECTED:
+    return TSC_EXIT_REJECTED;
+  case TSDC_ABORTED:
+    return TSC_EXIT_ABORTED;
+  case TSDC_TIMEOUT:
+    return TSC_EXIT_TIMEOUT;
+  case TSDC_ERROR:
+    break;
+  }
+  return TSC_EXIT_ERROR;
+}
+
+int tsc_dds_no_operands(const char *cmd, int argc, char **argv) {
+  if (optind < argc) {
+    tsc_cli_error(cmd, "unexpected argument '%s'", argv[optind]);
+    return TSC_EXIT_USAGE;
+  }
+  return TSC_EXIT_OK;
+}

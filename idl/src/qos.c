@@ -1,0 +1,100 @@
+/*
+ * QoS of every topic, one function per side. Why each choice: see
+ * server/README.md, "QoS". In short: nothing the daemon writes on the bench's
+ * path may block on a reader that stops reading, so every shared writer is
+ * KEEP_LAST (Cyclone never throttles a KEEP_LAST writer: measured, a
+ * SIGSTOPped reader left the write times of a 1 kHz KEEP_LAST writer at
+ * < 5 ms, while a KEEP_ALL writer blocked for max_blocking_time on every
+ * write until the reader's lease ran out). Flow control for predictions
+ * comes from per-client KEEP_ALL writers in the client's own partition.
+ */
+#include "trishake/wire.h"
+
+static dds_qos_t *reliable(int32_t depth, dds_durability_kind_t durability) {
+  dds_qos_t *q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  if (depth > 0)
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+  else
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  dds_qset_durability(q, durability);
+  if (durability == DDS_DURABILITY_TRANSIENT_LOCAL)
+    /* Late joiners get the last sample of every instance: the latest status
+     * of each request, the description of each bench. */
+    dds_qset_durability_service(q, 0, DDS_HISTORY_KEEP_LAST, 1, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  return q;
+}
+
+dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
+  switch (t) {
+  case TSW_REQUEST:
+  case TSW_CONTROL:
+    return reliable(0, DDS_DURABILITY_VOLATILE);
+  case TSW_STATUS:
+    /* Deep enough that a live reader sees every transition of a request
+     * even when several follow each other within microseconds. */
+    return reliable(TSW_STATUS_DEPTH, DDS_DURABILITY_TRANSIENT_LOCAL);
+  case TSW_COMMAND:
+  case TSW_FORCE: {
+    dds_qos_t *q = reliable(keep_all ? 0 : TSW_RESULT_DEPTH, DDS_DURABILITY_VOLATILE);
+    if (keep_all)
+      /* A per-client writer: blocking is the flow control; bounded so the
+       * sending thread can look at abort and shutdown in between. */
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(200));
+    return q;
+  }
+  case TSW_BENCH_STATE: {
+    dds_qos_t *q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+    return q;
+  }
+  case TSW_SERVER_INFO:
+    return reliable(1, DDS_DURABILITY_TRANSIENT_LOCAL);
+  case TSW_CONTROL_REPLY:
+    return reliable(4, DDS_DURABILITY_TRANSIENT_LOCAL);
+  case TSW_NTOPICS:
+    break;
+  }
+  return dds_create_qos();
+}
+
+dds_qos_t *tsw_reader_qos(tsw_topic t) {
+  switch (t) {
+  case TSW_REQUEST:
+  case TSW_CONTROL:
+  case TSW_COMMAND:
+  case TSW_FORCE:
+    return reliable(0, DDS_DURABILITY_VOLATILE);
+  case TSW_STATUS:
+  case TSW_SERVER_INFO:
+  case TSW_CONTROL_REPLY:
+    return reliable(0, DDS_DURABILITY_TRANSIENT_LOCAL);
+  case TSW_BENCH_STATE: {
+    dds_qos_t *q = dds_create_qos();
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+    return q;
+  }
+  case TSW_NTOPICS:
+    break;
+  }
+  return dds_create_qos();
+}
+
+dds_qos_t *tsw_subscriber_qos(const char *reply_partition) {
+  dds_qos_t *q = dds_create_qos();
+  if (reply_partition && reply_partition[0]) {
+    const char *parts[2] = {"", reply_partition};
+    dds_qset_partition(q, 2, parts);
+  }
+  return q;
+}
+
+dds_qos_t *tsw_publisher_qos(const char *partition) {
+  dds_qos_t *q = dds_create_qos();
+  if (partition && partition[0])
+    dds_qset_partition1(q, partition);
+  return q;
+}

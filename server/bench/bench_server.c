@@ -1,0 +1,355 @@
+/*
+ * bench-server: figures for trishaked, one "name: VALUE UNIT" line each.
+ * Starts its own daemon (and ddsperf, and three monitors) on free domains
+ * over the loopback configuration, measures, and stops everything it
+ * started. A program that prints figures, not a timed test.
+ *
+ *   bench-server [--quick] [--block-size N]
+ *
+ * --quick shortens every measurement (for a smoke run).
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "trishake/client.h"
+#include "trishake/ddsclient.h"
+
+typedef struct child {
+  pid_t pid;
+} child;
+
+/* Starts argv[0] with stdout and stderr into `log_path` (NULL: /dev/null). */
+static child spawn(char *const argv[], const char *log_path) {
+  child c = {.pid = fork()};
+  if (c.pid == 0) {
+    int fd = open(log_path ? log_path : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+      close(fd);
+    }
+    execv(argv[0], argv);
+    _exit(127);
+  }
+  return c;
+}
+
+/* SIGTERM, then (bounded) wait; SIGKILL if it does not go. */
+static void stop(child *c) {
+  if (c->pid <= 0)
+    return;
+  kill(c->pid, SIGTERM);
+  for (int i = 0; i < 50; i++) {
+    if (waitpid(c->pid, NULL, WNOHANG) == c->pid) {
+      c->pid = 0;
+      return;
+    }
+    dds_sleepfor(DDS_MSECS(100));
+  }
+  kill(c->pid, SIGKILL);
+  waitpid(c->pid, NULL, 0);
+  c->pid = 0;
+}
+
+/* Waits (bounded) for a child to exit by itself. */
+static void reap(child *c, double timeout_s) {
+  double end = tsdc_now_s() + timeout_s;
+  while (c->pid > 0 && tsdc_now_s() < end) {
+    if (waitpid(c->pid, NULL, WNOHANG) == c->pid) {
+      c->pid = 0;
+      return;
+    }
+    dds_sleepfor(DDS_MSECS(50));
+  }
+  stop(c);
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double percentile(double *v, size_t n, double q) {
+  if (n == 0)
+    return NAN;
+  qsort(v, n, sizeof *v, cmp_double);
+  return v[(size_t)((double)(n - 1) * q)];
+}
+
+/* A domain with no trishake server (so our daemon is alone on it). */
+static uint32_t free_domain(uint32_t first) {
+  for (uint32_t d = first; d < 232; d++) {
+    tsdc_session s;
+    char err[128];
+    if (tsdc_session_open(&s, d, "bench-server", "bench", TSDC_USE_INFO, err, sizeof err) < 0)
+      continue;
+    int n = tsdc_list_servers(&s, 0, 0.3, NULL, NULL);
+    tsdc_session_close(&s);
+    if (n == 0)
+      return d;
+  }
+  return first;
+}
+
+/* The paper's trajectory 1 (the client library's named profile, so the
+ * benchmark moves exactly what `--profile paper-1` does). */
+static tsk_profile paper1(tsc_profile_args *args, double duration_s, double ramp_s) {
+  char err[128];
+  tsc_profile_args_init(args);
+  tsc_profile_view v;
+  args->duration_s = duration_s;
+  args->ramp_s = ramp_s;
+  if (tsc_profile_add_named(args, "paper-1", err, sizeof err) != TSC_EXIT_OK ||
+      tsc_profile_args_view(args, &v, err, sizeof err) != TSC_EXIT_OK) {
+    fprintf(stderr, "bench-server: %s\n", err);
+    exit(1);
+  }
+  return v.profile;
+}
+
+static int count_rows(void *ctx, const tsk_sample *s, size_t n) {
+  (void)s;
+  *(uint64_t *)ctx += n;
+  return 0;
+}
+
+static tsdc_outcome submit(tsdc_session *s, trishake_Mode mode, const tsk_profile *p,
+                           double rate_hz, const char *id, tsdc_submit_result *res,
+                           uint64_t *rows) {
+  char err[512];
+  tsdc_callbacks cb = {.rows = count_rows, .ctx = rows};
+  tsdc_submit_opts o = {.mode = mode, .profile = p, .rate_hz = rate_hz,
+                        .timeout_s = 60 + p->duration_s, .request_id = id};
+  tsdc_outcome oc = tsdc_submit(s, &o, &cb, res, err, sizeof err);
+  if (oc != TSDC_OK)
+    fprintf(stderr, "bench-server: %s: %s %s\n", res->request_id, err, res->message);
+  return oc;
+}
+
+/* The figures of one "pacing ID: ..." line of the daemon's log. */
+static int pacing_of(const char *log_path, const char *id, double *p50, double *p99,
+                     double *max) {
+  FILE *f = fopen(log_path, "r");
+  if (!f)
+    return -1;
+  char line[1024], key[160];
+  snprintf(key, sizeof key, "pacing %s:", id);
+  int found = -1;
+  while (fgets(line, sizeof line, f)) {
+    char *k = strstr(line, key), *q = k ? strstr(k, "p50=") : NULL;
+    if (q && sscanf(q, "p50=%lf p99=%lf max=%lf", p50, p99, max) == 3)
+      found = 0;
+  }
+  fclose(f);
+  return found;
+}
+
+/* Median of the values after `tag` on lines containing `must` in a file. */
+static double median_after(const char *path, const char *must, const char *tag, int skip_first) {
+  FILE *f = fopen(path, "r");
+  if (!f)
+    return NAN;
+  double v[256];
+  size_t n = 0;
+  int seen = 0;
+  char line[1024];
+  while (fgets(line, sizeof line, f) && n < 256) {
+    char *t = strstr(line, tag);
+    if (!strstr(line, must) || !t)
+      continue;
+    if (seen++ < skip_first)
+      continue;
+    v[n++] = strtod(t + strlen(tag), NULL);
+  }
+  fclose(f);
+  return percentile(v, n, 0.5);
+}
+
+static void ddsperf_figures(const char *dir, uint32_t domain, size_t block_bytes, int secs) {
+  char dstr[16], dur[16], size[32], ping_log[PATH_MAX], sub_log[PATH_MAX];
+  snprintf(dstr, sizeof dstr, "%u", (unsigned)domain);
+  snprintf(dur, sizeof dur, "%d", secs);
+  snprintf(size, sizeof size, "%zu", block_bytes);
+  snprintf(ping_log, sizeof ping_log, "%s/ping.log", dir);
+  snprintf(sub_log, sizeof sub_log, "%s/sub.log", dir);
+  char *pong[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "pong", NULL};
+  char *ping[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "-Qminmatch:1", "-Qinitwait:5",
+                  "ping", NULL};
+  child a = spawn(pong, NULL), b = spawn(ping, ping_log);
+  reap(&b, secs + 10);
+  stop(&a);
+  /* ping prints one-way latency (round trip / 2). */
+  double one_way = median_after(ping_log, "mean", "50% ", 1);
+  printf("ddsperf_rtt_us: %.1f us\n", 2 * one_way);
+  char *sub[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "sub", NULL};
+  char *pub[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "-Qminmatch:1", "-Qinitwait:5",
+                 "pub", "size", size, NULL};
+  a = spawn(sub, sub_log);
+  b = spawn(pub, NULL);
+  reap(&b, secs + 10);
+  reap(&a, 5);
+  double ks = median_after(sub_log, "total", "rate ", 1);
+  printf("ddsperf_samples_per_s_same_bytes: %.0f samples/s (%zu B)\n", 1e3 * ks, block_bytes);
+  fflush(stdout);
+}
+
+int main(int argc, char **argv) {
+  int quick = 0;
+  const char *block_size = "200";
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--quick"))
+      quick = 1;
+    else if (!strcmp(argv[i], "--block-size") && i + 1 < argc)
+      block_size = argv[++i];
+    else {
+      fprintf(stderr, "usage: bench-server [--quick] [--block-size N]\n");
+      return 2;
+    }
+  }
+  if (!getenv("CYCLONEDDS_URI"))
+    setenv("CYCLONEDDS_URI", "file://" TRISHAKE_CYCLONE_LOOPBACK, 1);
+  char self[PATH_MAX], bindir[PATH_MAX], daemon[PATH_MAX + 16], cli[PATH_MAX + 16];
+  ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (len <= 0)
+    return 1;
+  self[len] = 0;
+  snprintf(bindir, sizeof bindir, "%s", self);
+  *strrchr(bindir, '/') = 0;
+  snprintf(daemon, sizeof daemon, "%s/trishaked", bindir);
+  snprintf(cli, sizeof cli, "%s/trishake", bindir);
+  char dir[] = "/tmp/bench-server.XXXXXX";
+  if (!mkdtemp(dir))
+    return 1;
+  char log_path[PATH_MAX];
+  snprintf(log_path, sizeof log_path, "%s/daemon.log", dir);
+
+  uint32_t domain = free_domain(170 + (uint32_t)(getpid() % 20));
+  char dstr[16];
+  snprintf(dstr, sizeof dstr, "%u", (unsigned)domain);
+  char *dargv[] = {daemon, "--domain", dstr, "--block-size", (char *)block_size, NULL};
+  child d = spawn(dargv, log_path);
+  tsdc_session s;
+  char err[256];
+  int status = 1;
+  if (tsdc_session_open(&s, domain, "bench-1", "bench", TSDC_USE_SUBMIT, err, sizeof err) < 0) {
+    fprintf(stderr, "bench-server: %s\n", err);
+    stop(&d);
+    return 1;
+  }
+  tsdc_server_info info;
+  if (tsdc_wait_server(&s, 10, &info, err, sizeof err) != TSDC_OK) {
+    fprintf(stderr, "bench-server: %s\n", err);
+    goto out;
+  }
+  printf("domain: %u\nblock_size: %u samples\n", (unsigned)domain, (unsigned)info.block_size);
+
+  /* First-block latency: 1 s at 1 kHz predictions, one after the other. */
+  {
+    const int n = quick ? 30 : 300, warm = 5;
+    double *lat = calloc((size_t)n, sizeof *lat);
+    tsc_profile_args pa;
+    tsk_profile p = paper1(&pa, 1.0, 0);
+    int got = 0;
+    for (int i = 0; i < n + warm && lat; i++) {
+      tsdc_submit_result res;
+      uint64_t rows = 0;
+      if (submit(&s, trishake_MODE_PREDICT, &p, 1000, NULL, &res, &rows) != TSDC_OK)
+        goto out;
+      if (i >= warm)
+        lat[got++] = 1e6 * (res.first_block_s - res.submitted_s);
+    }
+    printf("first_block_latency_us_p50: %.1f us\n", percentile(lat, (size_t)got, 0.5));
+    printf("first_block_latency_us_p99: %.1f us\n", percentile(lat, (size_t)got, 0.99));
+    free(lat);
+    tsc_profile_args_free(&pa);
+    /* What validation costs of that: the model over 1000 samples. */
+    tsk_model m;
+    tsk_robot r = tsk_robot_default();
+    tsk_sample buf[1000];
+    if (tsk_model_init(&m, &r, NULL) == TSK_OK) {
+      double t0 = tsdc_now_s();
+      for (int k = 0; k < 20; k++)
+        tsk_predict_block(&m, &p, 1000, 0, 1000, buf, NULL, NULL);
+      printf("validation_1000_samples_us: %.1f us\n", 1e6 * (tsdc_now_s() - t0) / 20);
+    }
+    fflush(stdout);
+  }
+  /* Throughput: 60 s at 10 kHz, samples delivered per second. */
+  {
+    double dur = quick ? 6 : 60;
+    tsc_profile_args pa;
+    tsk_profile p = paper1(&pa, dur, 0);
+    tsdc_submit_result res;
+    uint64_t rows = 0;
+    double t0 = tsdc_now_s();
+    tsdc_outcome oc = submit(&s, trishake_MODE_PREDICT, &p, 10000, NULL, &res, &rows);
+    tsc_profile_args_free(&pa);
+    if (oc != TSDC_OK)
+      goto out;
+    double t = tsdc_now_s() - t0;
+    printf("predict_samples_per_s: %.0f samples/s (%llu samples in %.2f s)\n", (double)rows / t,
+           (unsigned long long)rows, t);
+    fflush(stdout);
+  }
+  /* Pacing with three monitors attached. */
+  {
+    char mdur[16];
+    double run_s = quick ? 2 : 10;
+    snprintf(mdur, sizeof mdur, "%g", 2 * run_s + 10);
+    char *margv[] = {cli, "monitor", "--domain", dstr, "--duration", mdur, "--csv", NULL};
+    child mon[3];
+    for (int i = 0; i < 3; i++)
+      mon[i] = spawn(margv, NULL);
+    dds_sleepfor(DDS_SECS(2));
+    const double rates[2] = {1000, 10000};
+    const char *names[2] = {"1khz", "10khz"};
+    for (int i = 0; i < 2; i++) {
+      tsc_profile_args pa;
+      tsk_profile p = paper1(&pa, run_s, 0.2);
+      char id[64];
+      snprintf(id, sizeof id, "bench-pacing-%s-%d", names[i], (int)getpid());
+      tsdc_submit_result res;
+      uint64_t rows = 0;
+      tsdc_outcome oc = submit(&s, trishake_MODE_RUN, &p, rates[i], id, &res, &rows);
+      tsc_profile_args_free(&pa);
+      if (oc != TSDC_OK)
+        break;
+      double p50 = NAN, p99 = NAN, mx = NAN;
+      for (int k = 0; k < 40 && pacing_of(log_path, id, &p50, &p99, &mx) < 0; k++)
+        dds_sleepfor(DDS_MSECS(50));
+      printf("pacing_error_us_p50_%s: %.1f us\n", names[i], p50);
+      printf("pacing_error_us_p99_%s: %.1f us\n", names[i], p99);
+      printf("pacing_error_us_max_%s: %.1f us\n", names[i], mx);
+      fflush(stdout);
+    }
+    for (int i = 0; i < 3; i++)
+      stop(&mon[i]);
+  }
+  tsdc_session_close(&s);
+  stop(&d);
+  {
+    /* One CommandBlock of block_size samples: 12 doubles each + header. */
+    size_t bytes = (size_t)info.block_size * 12 * 8 + 96;
+    ddsperf_figures(dir, free_domain(domain + 1), bytes, quick ? 3 : 8);
+  }
+  status = 0;
+out:
+  if (s.pp > 0)
+    tsdc_session_close(&s);
+  stop(&d);
+  if (!getenv("BENCH_KEEP")) {
+    char cmd[PATH_MAX + 16];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    if (system(cmd) != 0)
+      fprintf(stderr, "bench-server: could not remove %s\n", dir);
+  }
+  return status;
+}

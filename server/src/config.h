@@ -1,0 +1,41 @@
+/* The daemon's settings: embedded defaults, then a JSON config file, then
+ * command-line flags (each later source overrides the earlier). */
+#ifndef TSD_CONFIG_H
+#define TSD_CONFIG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "trishake/model.h"
+
+#define TSD_ID_MAX 128 /* longest bench or request id, bytes */
+
+typedef struct tsd_config {
+  uint32_t domain_id;
+  char bench_id[TSD_ID_MAX];
+  char robot_file[512];     /* "" = the paper's robot */
+  double monitor_rate_hz;   /* BenchState rate */
+  uint32_t block_size;      /* samples per CommandBlock/ForceBlock */
+  double lead_time_s;       /* a run block is published this long before it is due */
+  uint32_t queue_max;       /* runs waiting behind the running one */
+  double default_ramp_s;    /* ramp a run gets when it asks for none */
+  double abort_ramp_s;      /* an abort or shutdown reaches rest within this */
+  double max_rate_hz;
+  double max_duration_s;
+  uint32_t max_harmonics;   /* per axis */
+  uint32_t predict_workers; /* threads delivering predictions concurrently */
+  uint32_t cache_mb;        /* memory for keeping predictions between pass and delivery */
+  double client_timeout_s;  /* a predict client that takes nothing this long is lost */
+  int log_level;            /* tsd_level */
+  tsk_robot robot;          /* robot file + limit overrides, validated */
+} tsd_config;
+
+/* Fills `cfg` from the defaults, `--config FILE` (if given) and the flags of
+ * argv. Returns 0, 1 when --help was printed, or -1 with `err` filled. */
+int tsd_config_from_args(tsd_config *cfg, int argc, char **argv, char *err, size_t err_size);
+
+void tsd_config_usage(FILE *out);
+
+#endif

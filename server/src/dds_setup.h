@@ -1,0 +1,11 @@
+/* Creating and tearing down the daemon's DDS entities. */
+#ifndef TSD_DDS_SETUP_H
+#define TSD_DDS_SETUP_H
+
+#include "server.h"
+
+/* Participant, topics, readers, writers, waitset and guard condition.
+ * Returns 0, or -1 (logged; whatever was created goes with the participant). */
+int tsd_dds_create(tsd_server *srv);
+
+#endif

@@ -1,0 +1,221 @@
+/*
+ * trishaked: serves the dynamics model of a 3-PRR shake table over DDS.
+ * Starts with no arguments (the paper's robot as bench-1 on domain 0); see
+ * --help and server/README.md.
+ *
+ * Threads: main (DDS waitset: requests, controls, shutdown), signals
+ * (sigwait; triggers the guard condition), monitor (BenchState), run
+ * validator, run thread, predict workers.
+ */
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "dds_setup.h"
+#include "dispatch.h"
+#include "monitor.h"
+#include "predict_worker.h"
+#include "publish.h"
+#include "routes.h"
+#include "run_executor.h"
+
+/* Signals are taken synchronously by one thread (sigwait), never by an
+ * asynchronous handler: the guard condition is then triggered from plain
+ * thread context, which is safe whatever dds_set_guardcondition locks. */
+typedef struct signal_ctx {
+  tsd_server *srv;
+  sigset_t set;
+  bool exiting; /* guarded by srv->lock */
+} signal_ctx;
+
+static void *signal_main(void *arg) {
+  signal_ctx *sc = arg;
+  tsd_server *srv = sc->srv;
+  int seen = 0;
+  for (;;) {
+    int sig = 0;
+    if (sigwait(&sc->set, &sig) != 0)
+      continue;
+    pthread_mutex_lock(&srv->lock);
+    bool exiting = sc->exiting;
+    pthread_mutex_unlock(&srv->lock);
+    if (exiting)
+      return NULL;
+    if (sig == SIGUSR1)
+      continue;
+    if (seen++ > 0) {
+      tsd_logf(&srv->log, TSD_WARN, "second %s: exiting at once", strsignal(sig));
+      _exit(1);
+    }
+    tsd_logf(&srv->log, TSD_INFO, "%s: shutting down", strsignal(sig));
+    dds_return_t rc = dds_set_guardcondition(srv->guard, true);
+    if (rc < 0)
+      tsd_logf(&srv->log, TSD_ERROR, "triggering the guard condition: %s", dds_strretcode(rc));
+  }
+}
+
+static int init_sync(tsd_server *srv) {
+  pthread_condattr_t ca;
+  if (pthread_mutex_init(&srv->lock, NULL) || pthread_mutex_init(&srv->status_lock, NULL) ||
+      pthread_mutex_init(&srv->routes_lock, NULL) || pthread_condattr_init(&ca) ||
+      pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) || pthread_cond_init(&srv->cond, &ca))
+    return -1;
+  pthread_condattr_destroy(&ca);
+  return 0;
+}
+
+static int start_threads(tsd_server *srv) {
+  srv->n_workers = srv->cfg.predict_workers;
+  srv->workers = calloc(srv->n_workers, sizeof *srv->workers);
+  if (!srv->workers)
+    return -1;
+  if (pthread_create(&srv->monitor, NULL, tsd_monitor_main, srv) ||
+      pthread_create(&srv->validator, NULL, tsd_run_validator_main, srv) ||
+      pthread_create(&srv->runner, NULL, tsd_run_thread_main, srv))
+    return -1;
+  for (uint32_t i = 0; i < srv->n_workers; i++)
+    if (pthread_create(&srv->workers[i], NULL, tsd_predict_worker_main, srv))
+      return -1;
+  return 0;
+}
+
+static void serve_loop(tsd_server *srv) {
+  dds_attach_t triggered[3];
+  for (;;) {
+    dds_return_t n = dds_waitset_wait(srv->waitset, triggered, 3, DDS_SECS(1));
+    if (n < 0) {
+      tsd_logf(&srv->log, TSD_ERROR, "waitset: %s", dds_strretcode(n));
+      return;
+    }
+    bool stop = false;
+    for (dds_return_t i = 0; i < n; i++)
+      stop = stop || triggered[i] == 0;
+    if (stop)
+      return;
+    tsd_dispatch_requests(srv);
+    tsd_dispatch_controls(srv);
+  }
+}
+
+static void fail_queue(tsd_server *srv, tsd_queue *q) {
+  for (tsd_request *r; (r = tsd_queue_pop(q));) {
+    tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_SHUTDOWN,
+                       "the server shut down before this request started", NULL);
+    tsd_request_free(r);
+  }
+}
+
+/* Every live request gets its final status: the run ramps down first. */
+static void shutdown_all(tsd_server *srv) {
+  pthread_mutex_lock(&srv->lock);
+  srv->stopping = true;
+  pthread_cond_broadcast(&srv->cond);
+  pthread_mutex_unlock(&srv->lock);
+  pthread_join(srv->runner, NULL);
+  for (uint32_t i = 0; i < srv->n_workers; i++)
+    pthread_join(srv->workers[i], NULL);
+  pthread_join(srv->validator, NULL);
+  pthread_join(srv->monitor, NULL);
+  fail_queue(srv, &srv->predict_q);
+  fail_queue(srv, &srv->validate_q);
+  fail_queue(srv, &srv->run_q);
+  /* Let the last blocks and final statuses reach their readers before the
+   * participant goes; bounded (2 s in all), so a stalled reader cannot
+   * hold up the exit. (Cyclone 0.10 waits per writer, not per publisher.) */
+  double deadline = tsd_now_s() + 2.0;
+  dds_entity_t shared[4] = {srv->wr_status, srv->wr_cmd, srv->wr_force, srv->wr_reply};
+  for (int i = 0; i < 4; i++) {
+    double left = deadline - tsd_now_s();
+    dds_return_t rc = left > 0 ? dds_wait_for_acks(shared[i], (dds_duration_t)(left * 1e9)) : 0;
+    if (rc < 0 && rc != DDS_RETCODE_TIMEOUT)
+      tsd_logf(&srv->log, TSD_WARN, "waiting for acknowledgements: %s", dds_strretcode(rc));
+  }
+  tsd_routes_wait_acks(srv, deadline);
+}
+
+int main(int argc, char **argv) {
+  tsd_server *srv = calloc(1, sizeof *srv);
+  if (!srv) {
+    fprintf(stderr, "trishaked: out of memory\n");
+    return 1;
+  }
+  char err[512] = "";
+  int crc = tsd_config_from_args(&srv->cfg, argc, argv, err, sizeof err);
+  if (crc != 0) {
+    if (crc > 0)
+      tsd_config_usage(stdout);
+    else
+      fprintf(stderr, "trishaked: %s\n", err);
+    free(srv);
+    return crc > 0 ? 0 : 2;
+  }
+  srv->log.level = (tsd_level)srv->cfg.log_level;
+  tsk_diag diag = {{0}};
+  if (tsk_model_init(&srv->model, &srv->cfg.robot, &diag) < 0) {
+    tsd_logf(&srv->log, TSD_ERROR, "robot: %s", diag.msg);
+    free(srv);
+    return 1;
+  }
+  /* Block the signals before DDS starts its threads, so that only the
+   * signal thread ever takes them. */
+  signal_ctx sc = {.srv = srv, .exiting = false};
+  sigemptyset(&sc.set);
+  sigaddset(&sc.set, SIGINT);
+  sigaddset(&sc.set, SIGTERM);
+  sigaddset(&sc.set, SIGUSR1);
+  pthread_sigmask(SIG_BLOCK, &sc.set, NULL);
+
+  srv->cache_free_bytes = (size_t)srv->cfg.cache_mb << 20;
+  struct timespec wall;
+  clock_gettime(CLOCK_REALTIME, &wall);
+  srv->started_wall_s = (double)wall.tv_sec + 1e-9 * (double)wall.tv_nsec;
+  int status = 1;
+  if (init_sync(srv) < 0 || tsd_idset_init(&srv->ids) < 0) {
+    tsd_logf(&srv->log, TSD_ERROR, "out of resources at start-up");
+    goto out;
+  }
+  if (tsd_dds_create(srv) < 0)
+    goto out;
+  if (pthread_create(&srv->signals, NULL, signal_main, &sc) || start_threads(srv) < 0) {
+    tsd_logf(&srv->log, TSD_ERROR, "cannot start threads");
+    goto out; /* exit(1) below ends any thread already started */
+  }
+  if (tsd_server_info_publish(srv) < 0)
+    goto out;
+  tsd_logf(&srv->log, TSD_INFO,
+           "serving %s on domain %u: block %u samples, lead %g s, queue %u, default ramp %g s, "
+           "abort ramp %g s, limits %g m / %g N / %g m/s",
+           srv->cfg.bench_id, (unsigned)srv->cfg.domain_id, (unsigned)srv->cfg.block_size,
+           srv->cfg.lead_time_s, (unsigned)srv->cfg.queue_max, srv->cfg.default_ramp_s,
+           srv->cfg.abort_ramp_s, srv->cfg.robot.limits.stroke_half_m,
+           srv->cfg.robot.limits.force_peak_N, srv->cfg.robot.limits.speed_max_mps);
+  serve_loop(srv);
+  shutdown_all(srv);
+  pthread_mutex_lock(&srv->lock);
+  sc.exiting = true;
+  pthread_mutex_unlock(&srv->lock);
+  pthread_kill(srv->signals, SIGUSR1);
+  pthread_join(srv->signals, NULL);
+  status = 0;
+  tsd_logf(&srv->log, TSD_INFO, "stopped");
+out:
+  if (status != 0) {
+    fflush(stderr);
+    exit(1); /* threads may be running: do not tear down under them */
+  }
+  dds_return_t rc = dds_delete(srv->pp);
+  if (rc < 0)
+    tsd_logf(&srv->log, TSD_WARN, "deleting the participant: %s", dds_strretcode(rc));
+  tsd_routes_free(srv);
+  tsd_idset_fini(&srv->ids);
+  free(srv->workers);
+  pthread_cond_destroy(&srv->cond);
+  pthread_mutex_destroy(&srv->lock);
+  pthread_mutex_destroy(&srv->status_lock);
+  pthread_mutex_destroy(&srv->routes_lock);
+  free(srv);
+  return 0;
+}

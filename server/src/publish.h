@@ -1,0 +1,53 @@
+/* Everything the daemon writes: request statuses, result blocks, the bench
+ * description. */
+#ifndef TSD_PUBLISH_H
+#define TSD_PUBLISH_H
+
+#include "server.h"
+
+/* Extra fields of one status. */
+typedef struct tsd_status_extra {
+  uint64_t samples_done;
+  uint64_t samples_total; /* 0: the request's n_samples */
+  bool with_summary;      /* fill Summary from r->summary */
+  uint32_t queue_position; /* REQ_QUEUED: 1 = next */
+} tsd_status_extra;
+
+/* Publishes the next status of r (status_seq + 1). Never blocks (the
+ * status writer is KEEP_LAST), so it may be called with srv->lock held. Terminal states also
+ * retire the status instance once 256 newer requests have finished, so the
+ * durable history stays bounded. Returns the DDS return code (logged). */
+dds_return_t tsd_status_publish(tsd_server *srv, tsd_request *r, trishake_RequestState state,
+                                trishake_Reason reason, const char *message,
+                                const tsd_status_extra *extra);
+
+/* A rejection of a request that never became a tsd_request (the fields of
+ * the wire sample itself are bad). */
+dds_return_t tsd_status_reject_raw(tsd_server *srv, const trishake_ProfileRequest *rq,
+                                   trishake_Reason reason, const char *message);
+
+/* Result writers for r: its client's own (per-client partition) or the
+ * shared ones. */
+typedef struct tsd_sink {
+  dds_entity_t wr_cmd, wr_force;
+  tsd_route *route; /* NULL: shared writers */
+} tsd_sink;
+
+/* Reusable block buffers (one per sending thread). */
+typedef struct tsd_blockbuf {
+  trishake_CommandBlock cmd;
+  trishake_ForceBlock force;
+  double *mem;
+  tsk_sample *samples;
+  uint32_t capacity;
+} tsd_blockbuf;
+
+int tsd_blockbuf_init(tsd_blockbuf *b, uint32_t capacity);
+void tsd_blockbuf_fini(tsd_blockbuf *b);
+/* Fills the headers and sequences of b for samples b->samples[0..count-1]. */
+void tsd_blockbuf_prepare(tsd_blockbuf *b, const tsd_request *r, uint32_t block_seq,
+                          uint64_t first_sample, uint32_t count, bool last);
+
+dds_return_t tsd_server_info_publish(tsd_server *srv);
+
+#endif

@@ -1,0 +1,131 @@
+#include "routes.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+const char *tsd_reply_partition_problem(const char *p) {
+  size_t n = strlen(TSW_REPLY_PARTITION_PREFIX);
+  if (!p[0])
+    return NULL;
+  if (strlen(p) >= TSD_ID_MAX)
+    return "longer than 127 bytes";
+  if (strncmp(p, TSW_REPLY_PARTITION_PREFIX, n) != 0 || !p[n])
+    return "must be \"" TSW_REPLY_PARTITION_PREFIX "<name>\"";
+  if (strpbrk(p, "*?[]\\"))
+    return "must not contain partition wildcards";
+  return NULL;
+}
+
+static dds_return_t route_create(tsd_server *srv, const char *partition, tsd_route **out) {
+  tsd_route *rt = calloc(1, sizeof *rt);
+  if (!rt)
+    return DDS_RETCODE_OUT_OF_RESOURCES;
+  snprintf(rt->partition, sizeof rt->partition, "%s", partition);
+  dds_qos_t *pq = tsw_publisher_qos(partition);
+  rt->pub = dds_create_publisher(srv->pp, pq, NULL);
+  dds_delete_qos(pq);
+  dds_return_t rc = rt->pub;
+  if (rc >= 0) {
+    dds_qos_t *wq = tsw_writer_qos(TSW_COMMAND, true);
+    rt->wr_cmd = rc = dds_create_writer(rt->pub, srv->topics[TSW_COMMAND], wq, NULL);
+    if (rc >= 0)
+      rt->wr_force = rc = dds_create_writer(rt->pub, srv->topics[TSW_FORCE], wq, NULL);
+    dds_delete_qos(wq);
+  }
+  if (rc < 0) {
+    if (rt->pub > 0)
+      dds_delete(rt->pub);
+    free(rt);
+    return rc;
+  }
+  *out = rt;
+  return DDS_RETCODE_OK;
+}
+
+dds_return_t tsd_sink_acquire(tsd_server *srv, const tsd_request *r, bool per_client,
+                              tsd_sink *sink) {
+  sink->wr_cmd = srv->wr_cmd;
+  sink->wr_force = srv->wr_force;
+  sink->route = NULL;
+  if (!per_client || !r->reply_partition[0])
+    return DDS_RETCODE_OK;
+  dds_return_t rc = DDS_RETCODE_OK;
+  pthread_mutex_lock(&srv->routes_lock);
+  tsd_route *rt = srv->routes;
+  int n = 0;
+  for (; rt && strcmp(rt->partition, r->reply_partition) != 0; rt = rt->next)
+    n++;
+  if (!rt) {
+    if (n >= TSD_ROUTES_MAX)
+      rc = DDS_RETCODE_OUT_OF_RESOURCES;
+    else if ((rc = route_create(srv, r->reply_partition, &rt)) >= 0) {
+      rt->next = srv->routes;
+      srv->routes = rt;
+      tsd_logf(&srv->log, TSD_DEBUG, "new reply route %s", rt->partition);
+    }
+  }
+  if (rt && rc >= 0) {
+    rt->users++;
+    sink->wr_cmd = rt->wr_cmd;
+    sink->wr_force = rt->wr_force;
+    sink->route = rt;
+  }
+  pthread_mutex_unlock(&srv->routes_lock);
+  if (rc < 0)
+    tsd_logf(&srv->log, TSD_WARN, "%s: no writers for reply partition %s (%s); using shared ones",
+             r->request_id, r->reply_partition, dds_strretcode(rc));
+  return DDS_RETCODE_OK;
+}
+
+void tsd_sink_release(tsd_server *srv, tsd_sink *sink) {
+  if (!sink->route)
+    return;
+  pthread_mutex_lock(&srv->routes_lock);
+  if (--sink->route->users == 0)
+    sink->route->idle_since = tsd_now_s();
+  pthread_mutex_unlock(&srv->routes_lock);
+  sink->route = NULL;
+}
+
+void tsd_routes_gc(tsd_server *srv) {
+  const double idle_s = 5.0;
+  double now = tsd_now_s();
+  pthread_mutex_lock(&srv->routes_lock);
+  for (tsd_route **pp = &srv->routes; *pp;) {
+    tsd_route *rt = *pp;
+    dds_publication_matched_status_t st = {0};
+    bool gone = dds_get_publication_matched_status(rt->wr_cmd, &st) >= 0 && st.current_count == 0;
+    if (rt->users == 0 && gone && now - rt->idle_since > idle_s) {
+      *pp = rt->next;
+      tsd_logf(&srv->log, TSD_DEBUG, "reply route %s closed", rt->partition);
+      dds_delete(rt->pub);
+      free(rt);
+    } else {
+      pp = &rt->next;
+    }
+  }
+  pthread_mutex_unlock(&srv->routes_lock);
+}
+
+void tsd_routes_free(tsd_server *srv) {
+  while (srv->routes) {
+    tsd_route *rt = srv->routes;
+    srv->routes = rt->next;
+    free(rt);
+  }
+}
+
+void tsd_routes_wait_acks(tsd_server *srv, double deadline_s) {
+  pthread_mutex_lock(&srv->routes_lock);
+  for (tsd_route *rt = srv->routes; rt; rt = rt->next) {
+    double left = deadline_s - tsd_now_s();
+    if (left <= 0)
+      break;
+    /* A timeout means a stalled reader: nothing more to do for it. */
+    (void)dds_wait_for_acks(rt->wr_cmd, (dds_duration_t)(left * 1e9));
+    left = deadline_s - tsd_now_s();
+    if (left > 0)
+      (void)dds_wait_for_acks(rt->wr_force, (dds_duration_t)(left * 1e9));
+  }
+  pthread_mutex_unlock(&srv->routes_lock);
+}

@@ -1,0 +1,299 @@
+#include "run_executor.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "pacing.h"
+#include "predict_worker.h"
+#include "publish.h"
+#include "ramp_down.h"
+#include "validate.h"
+
+void tsd_run_queue_renumber(tsd_server *srv) {
+  uint32_t pos = 1;
+  for (tsd_request *r = srv->run_q.head; r; r = r->next, pos++)
+    tsd_status_publish(srv, r, trishake_REQ_QUEUED, trishake_REASON_NONE, NULL,
+                       &(tsd_status_extra){.queue_position = pos, .with_summary = true});
+}
+
+void *tsd_run_validator_main(void *arg) {
+  tsd_server *srv = arg;
+  pthread_mutex_lock(&srv->lock);
+  while (!srv->stopping) {
+    tsd_request *r = tsd_queue_pop(&srv->validate_q);
+    if (!r) {
+      tsd_cond_wait_s(srv, 1.0);
+      continue;
+    }
+    pthread_mutex_unlock(&srv->lock);
+    tsd_verdict v;
+    int ok = tsd_prediction_pass(srv, r, &v) == 0;
+    if (!ok)
+      tsd_status_publish(srv, r, trishake_REQ_REJECTED, v.reason, v.message,
+                         &(tsd_status_extra){.with_summary = true});
+    pthread_mutex_lock(&srv->lock);
+    if (!ok) {
+      srv->runs_pending--;
+      tsd_request_free(r);
+    } else if (r->abort_requested) { /* aborted while validating */
+      srv->runs_pending--;
+      tsd_status_publish(srv, r, trishake_REQ_ABORTED, trishake_REASON_ABORT_REQUESTED,
+                         "aborted while queued", NULL);
+      tsd_request_free(r);
+    } else {
+      bool busy = srv->running || srv->run_q.length > 0;
+      tsd_queue_push(&srv->run_q, r);
+      if (busy)
+        tsd_status_publish(srv, r, trishake_REQ_QUEUED, trishake_REASON_NONE, NULL,
+                           &(tsd_status_extra){.queue_position = srv->run_q.length,
+                                               .with_summary = true});
+      pthread_cond_broadcast(&srv->cond);
+    }
+  }
+  pthread_mutex_unlock(&srv->lock);
+  return NULL;
+}
+
+static void sleep_until(double t_s) {
+  struct timespec ts;
+  ts.tv_sec = (time_t)t_s;
+  ts.tv_nsec = (long)((t_s - (double)ts.tv_sec) * 1e9);
+  if (ts.tv_nsec >= 1000000000L) {
+    ts.tv_sec++;
+    ts.tv_nsec -= 1000000000L;
+  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
+  }
+}
+
+typedef enum { END_DONE, END_ABORT, END_SHUTDOWN, END_FAULT } run_end;
+
+/* State of the run being executed. */
+typedef struct run_ctx {
+  tsd_server *srv;
+  tsd_request *r;
+  tsd_blockbuf buf;
+  tsd_ramp_down rd;
+  bool ramping;
+  run_end end;
+  uint64_t n_end; /* samples this run will send */
+  tsk_summary down_summary;
+  tsd_pacing pacing;
+  char message[512];
+} run_ctx;
+
+static void bench_store(run_ctx *c, uint64_t k0, uint32_t count) {
+  tsd_bench *b = &c->srv->bench;
+  pthread_mutex_lock(&c->srv->lock);
+  for (uint32_t i = 0; i < count; i++)
+    b->ring[(k0 + i) % b->ring_size] = c->buf.samples[i];
+  b->k_hi = k0 + count;
+  if (b->k_hi > b->ring_size)
+    b->k_lo = b->k_hi - b->ring_size;
+  b->samples_done = k0 + count;
+  b->samples_total = c->n_end;
+  b->mode = c->ramping ? trishake_BENCH_RAMPING_DOWN : trishake_BENCH_RUNNING;
+  pthread_mutex_unlock(&c->srv->lock);
+}
+
+/* Looks at abort and shutdown before each block; starts the ramp-down at
+ * the first sample not yet published (published commands are the bench's). */
+static void check_stop(run_ctx *c, uint64_t k) {
+  tsd_server *srv = c->srv;
+  pthread_mutex_lock(&srv->lock);
+  bool stop = srv->stopping || c->r->abort_requested;
+  if (stop && !c->ramping)
+    c->end = srv->stopping ? END_SHUTDOWN : END_ABORT;
+  pthread_mutex_unlock(&srv->lock);
+  if (!stop || c->ramping)
+    return;
+  c->ramping = true;
+  c->rd.k_a = k;
+  c->rd.n_down = (uint64_t)llround(srv->cfg.abort_ramp_s * c->r->rate_hz);
+  if (c->rd.n_down < 1)
+    c->rd.n_down = 1;
+  if (k + c->rd.n_down + 1 < c->n_end)
+    c->n_end = k + c->rd.n_down + 1;
+  tsd_logf(&srv->log, TSD_INFO, "%s: %s at t = %.4f s, ramping down over %.3f s",
+           c->r->request_id, c->end == END_SHUTDOWN ? "shutdown" : "abort",
+           (double)k / c->r->rate_hz, (double)c->rd.n_down / c->r->rate_hz);
+}
+
+static int compute_block(run_ctx *c, uint64_t k, uint32_t count) {
+  tsk_diag diag = {{0}};
+  int rc;
+  if (c->ramping)
+    rc = tsd_ramp_down_block(&c->srv->model, &c->r->profile, c->r->rate_hz, &c->rd, k, count,
+                             c->buf.samples, &c->down_summary, &diag);
+  else
+    rc = tsk_predict_block(&c->srv->model, &c->r->profile, c->r->rate_hz, k, count,
+                           c->buf.samples, NULL, &diag);
+  if (rc < 0) {
+    snprintf(c->message, sizeof c->message, "fault at sample %llu: %s", (unsigned long long)k,
+             diag.msg);
+    tsd_logf(&c->srv->log, TSD_ERROR, "%s: %s", c->r->request_id, c->message);
+  }
+  return rc;
+}
+
+static void publish_end(run_ctx *c, uint64_t done) {
+  tsd_server *srv = c->srv;
+  tsd_request *r = c->r;
+  tsd_status_extra ex = {.samples_done = done, .samples_total = c->n_end, .with_summary = true};
+  char msg[1024];
+  char down[512] = "";
+  if (c->ramping && c->down_summary.n_violated > 0) {
+    tsd_describe_violations(&c->down_summary, down, sizeof down);
+    tsd_logf(&srv->log, TSD_WARN, "%s: the ramp-down broke limits: %s", r->request_id, down);
+  }
+  switch (c->end) {
+  case END_DONE:
+    tsd_status_publish(srv, r, trishake_REQ_DONE, trishake_REASON_NONE, c->message, &ex);
+    return;
+  case END_ABORT:
+  case END_SHUTDOWN:
+    snprintf(msg, sizeof msg, "%s at t = %.4f s; ramped down to rest by t = %.4f s%s%s",
+             c->end == END_ABORT ? "aborted" : "server shutting down",
+             (double)c->rd.k_a / r->rate_hz, (double)(c->n_end - 1) / r->rate_hz,
+             down[0] ? "; ramp-down limits: " : "", down);
+    if (c->end == END_ABORT)
+      tsd_status_publish(srv, r, trishake_REQ_ABORTED, trishake_REASON_ABORT_REQUESTED, msg, &ex);
+    else
+      tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_SHUTDOWN, msg, &ex);
+    return;
+  case END_FAULT:
+    tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_INTERNAL, c->message, &ex);
+    return;
+  }
+}
+
+static void execute(run_ctx *c) {
+  tsd_server *srv = c->srv;
+  tsd_request *r = c->r;
+  const uint32_t bs = srv->cfg.block_size;
+  const double lead = srv->cfg.lead_time_s;
+  tsd_sink sink = {.wr_cmd = srv->wr_cmd, .wr_force = srv->wr_force, .route = NULL};
+
+  if (tsd_wait_requester(srv, r, &sink, 5.0) < 0) {
+    tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_CLIENT_LOST,
+                       "no reader of the requesting client matched; the bench did not move",
+                       &(tsd_status_extra){.with_summary = true});
+    return;
+  }
+  tsd_status_publish(srv, r, trishake_REQ_ACCEPTED, trishake_REASON_NONE, NULL,
+                     &(tsd_status_extra){.with_summary = true});
+  tsd_status_publish(srv, r, trishake_REQ_RUNNING, trishake_REASON_NONE, NULL,
+                     &(tsd_status_extra){.with_summary = true});
+  /* The first block goes out now, due `lead` from now. */
+  const double t_start = tsd_now_s() + lead;
+  pthread_mutex_lock(&srv->lock);
+  srv->bench.t_start_s = t_start;
+  srv->bench.rate_hz = r->rate_hz;
+  srv->bench.k_lo = srv->bench.k_hi = 0;
+  snprintf(srv->bench.request_id, sizeof srv->bench.request_id, "%s", r->request_id);
+  pthread_mutex_unlock(&srv->lock);
+
+  uint64_t k = 0;
+  double next_progress = tsd_now_s() + 1.0;
+  for (uint32_t seq = 0; k < c->n_end; seq++) {
+    const double publish_at = t_start + (double)k / r->rate_hz - lead;
+    sleep_until(publish_at);
+    const double woke = tsd_now_s();
+    check_stop(c, k);
+    uint32_t count = (uint32_t)(c->n_end - k < bs ? c->n_end - k : bs);
+    if (compute_block(c, k, count) < 0) {
+      c->end = END_FAULT;
+      break;
+    }
+    tsd_blockbuf_prepare(&c->buf, r, seq, k, count, k + count == c->n_end);
+    const double computed = tsd_now_s();
+    /* Shared KEEP_LAST writers: never block on a slow reader. */
+    dds_return_t rc1 = dds_write(sink.wr_cmd, &c->buf.cmd);
+    dds_return_t rc2 = dds_write(sink.wr_force, &c->buf.force);
+    const double written = tsd_now_s();
+    tsd_pacing_add(&c->pacing, written - publish_at);
+    tsd_logf(&srv->log, TSD_DEBUG, "%s block %u: woke +%.0f us, computed %.0f us, written %.0f us",
+             r->request_id, seq, 1e6 * (woke - publish_at), 1e6 * (computed - woke),
+             1e6 * (written - computed));
+    if (rc1 < 0 || rc2 < 0)
+      tsd_logf(&srv->log, TSD_ERROR, "%s: writing block %u: %s", r->request_id, seq,
+               dds_strretcode(rc1 < 0 ? rc1 : rc2));
+    bench_store(c, k, count);
+    k += count;
+    if (k < c->n_end && tsd_now_s() > next_progress) {
+      next_progress += 1.0;
+      tsd_status_publish(srv, r, trishake_REQ_RUNNING, trishake_REASON_NONE, NULL,
+                         &(tsd_status_extra){.samples_done = k, .samples_total = c->n_end});
+    }
+  }
+  /* The status follows the last sample's due time, when the bench is at
+   * rest, not its publication `lead` earlier. */
+  sleep_until(t_start + (double)k / r->rate_hz);
+  publish_end(c, k);
+}
+
+static void run_one(tsd_server *srv, tsd_request *r) {
+  run_ctx c;
+  memset(&c, 0, sizeof c);
+  c.srv = srv;
+  c.r = r;
+  c.end = END_DONE;
+  c.n_end = r->n_samples;
+  tsk_summary_init(&c.down_summary);
+  snprintf(c.message, sizeof c.message, "%s", "");
+  const uint32_t bs = srv->cfg.block_size;
+  uint32_t ring = bs * ((uint32_t)ceil(srv->cfg.lead_time_s * r->rate_hz / bs) + 3);
+  tsk_sample *ring_mem = calloc(ring, sizeof *ring_mem);
+  if (tsd_blockbuf_init(&c.buf, bs) < 0 || !ring_mem ||
+      tsd_pacing_init(&c.pacing, r->n_samples / bs + 2) < 0) {
+    tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_INTERNAL, "out of memory",
+                       NULL);
+  } else {
+    pthread_mutex_lock(&srv->lock);
+    srv->bench.ring = ring_mem;
+    srv->bench.ring_size = ring;
+    pthread_mutex_unlock(&srv->lock);
+    execute(&c);
+    tsd_pacing_log(&c.pacing, &srv->log, r->request_id, r->rate_hz);
+  }
+  pthread_mutex_lock(&srv->lock);
+  srv->bench.ring = NULL;
+  srv->bench.ring_size = 0;
+  srv->bench.k_lo = srv->bench.k_hi = 0;
+  srv->bench.mode = trishake_BENCH_IDLE;
+  srv->bench.request_id[0] = 0;
+  srv->bench.samples_done = srv->bench.samples_total = 0;
+  memset(&srv->bench.last, 0, sizeof srv->bench.last);
+  pthread_mutex_unlock(&srv->lock);
+  free(ring_mem);
+  tsd_blockbuf_fini(&c.buf);
+  tsd_pacing_fini(&c.pacing);
+}
+
+void *tsd_run_thread_main(void *arg) {
+  tsd_server *srv = arg;
+  pthread_mutex_lock(&srv->lock);
+  while (!srv->stopping) {
+    tsd_request *r = tsd_queue_pop(&srv->run_q);
+    if (!r) {
+      tsd_cond_wait_s(srv, 1.0);
+      continue;
+    }
+    srv->runs_pending--;
+    srv->running = r;
+    tsd_run_queue_renumber(srv);
+    pthread_mutex_unlock(&srv->lock);
+    run_one(srv, r);
+    pthread_mutex_lock(&srv->lock);
+    srv->running = NULL;
+    pthread_mutex_unlock(&srv->lock);
+    tsd_request_free(r);
+    pthread_mutex_lock(&srv->lock);
+  }
+  pthread_mutex_unlock(&srv->lock);
+  return NULL;
+}

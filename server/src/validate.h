@@ -1,0 +1,40 @@
+/* Validation of a request, in two steps: the wire fields (cheap, on the
+ * main thread, before anything is queued) and the prediction pass over the
+ * whole profile (on a worker), which decides what reaches the bench. */
+#ifndef TSD_VALIDATE_H
+#define TSD_VALIDATE_H
+
+#include "server.h"
+
+typedef struct tsd_verdict {
+  trishake_Reason reason; /* REASON_NONE: accepted */
+  char message[512];
+} tsd_verdict;
+
+/* Checks every field of the wire request (finite, ranges, lengths, ids) and
+ * turns it into a tsd_request (*out, NULL on rejection). A run with
+ * ramp_s = 0 gets the server's default ramp here. Returns 0 (accepted so
+ * far) or -1 with v filled. */
+int tsd_validate_fields(const tsd_server *srv, const trishake_ProfileRequest *rq,
+                        tsd_request **out, tsd_verdict *v);
+
+/* The prediction pass: every sample of r through the model, its summary
+ * into r->summary. A run is refused on any violation; a prediction only
+ * when it leaves the workspace or meets a singularity (its violations go
+ * into v->message for the final status, with reason NONE). Returns 0 to go
+ * ahead, -1 to reject (v filled). */
+int tsd_prediction_pass(const tsd_server *srv, tsd_request *r, tsd_verdict *v);
+
+/* As tsd_prediction_pass, keeping every sample in keep[0 .. n_samples-1]
+ * (caller memory, NULL: none kept) so that delivery need not compute them
+ * twice. */
+int tsd_prediction_pass_keep(const tsd_server *srv, tsd_request *r, tsd_verdict *v,
+                             tsk_sample *keep);
+
+/* All violations of s as "; "-separated descriptions into buf. */
+void tsd_describe_violations(const tsk_summary *s, char *buf, size_t size);
+
+/* The reason a violated quantity maps to. */
+trishake_Reason tsd_violation_reason(int quantity);
+
+#endif

@@ -1,0 +1,74 @@
+# Test harness for the DDS tests (POSIX sh, sourced). Starts trishaked on
+# the test's own domain over loopback, waits until it answers, runs clients
+# under `timeout`, and stops every process it started when the test exits
+# (pass or fail). Environment (set by CTest): TRISHAKE_BIN (build/bin),
+# TRISHAKE_TESTBIN (rawpub), TRISHAKE_CYCLONE_XML (the loopback config).
+set -u
+: "${TRISHAKE_BIN:?}" "${TRISHAKE_CYCLONE_XML:?}"
+CYCLONEDDS_URI=file://$TRISHAKE_CYCLONE_XML
+export CYCLONEDDS_URI
+BIN=$TRISHAKE_BIN
+TESTBIN=${TRISHAKE_TESTBIN:-$BIN}
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/trishake-dds.XXXXXX")
+PIDS=""
+DPID=""
+
+cleanup() {
+  for p in $PIDS; do kill -CONT "$p" 2>/dev/null; kill -TERM "$p" 2>/dev/null; done
+  # Bounded: give them a second, then kill what is left.
+  i=0
+  while [ $i -lt 10 ]; do
+    alive=0
+    for p in $PIDS; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive = 0 ] && break
+    sleep 0.1; i=$((i + 1))
+  done
+  for p in $PIDS; do kill -KILL "$p" 2>/dev/null; done
+  wait 2>/dev/null
+  [ -n "${KEEP_WORK:-}" ] || rm -rf "$WORK"
+}
+trap cleanup EXIT
+trap 'exit 1' INT TERM
+
+fail() {
+  echo "FAIL: $*" >&2
+  if [ -f "$WORK/daemon.log" ]; then echo "--- daemon log (tail)" >&2; tail -n 25 "$WORK/daemon.log" >&2; fi
+  exit 1
+}
+
+# start_daemon DOMAIN [trishaked flags...]: log in $WORK/daemon.log.
+start_daemon() {
+  DOMAIN=$1; shift
+  "$BIN/trishaked" --domain "$DOMAIN" "$@" 2>"$WORK/daemon.log" &
+  DPID=$!
+  PIDS="$PIDS $DPID"
+  timeout 15 "$BIN/trishake" status --domain "$DOMAIN" --wait 10 >/dev/null ||
+    fail "trishaked on domain $DOMAIN not ready within 10 s"
+}
+
+# spawn CMD...: start in the background, remembered for cleanup; pid in $LAST.
+spawn() {
+  "$@" &
+  LAST=$!
+  PIDS="$PIDS $LAST"
+}
+
+# expect_exit WANT PID: waits (the process runs under its own timeout).
+expect_exit() {
+  want=$1; pid=$2; shift 2
+  wait "$pid"; got=$?
+  [ "$got" = "$want" ] || fail "${*:-process $pid}: exit $got, expected $want"
+}
+
+# ts ARGS...: `trishake ARGS` on the test domain, bounded.
+ts() { timeout 60 "$BIN/trishake" "$@"; }
+
+# wait_for_log PATTERN SECONDS: polls the daemon log (bounded).
+wait_for_log() {
+  n=0
+  while ! grep -q "$1" "$WORK/daemon.log"; do
+    n=$((n + 1)); [ $n -gt $(($2 * 20)) ] && return 1
+    sleep 0.05
+  done
+  return 0
+}

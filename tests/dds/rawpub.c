@@ -1,0 +1,199 @@
+/*
+ * rawpub: a test publisher that sends one ProfileRequest with any field
+ * values, including those `trishake submit` never sends (NaN, infinities,
+ * oversized lists, records, bad enums, empty ids, duplicates), and checks
+ * the final status the daemon answers with.
+ *
+ *   rawpub --domain N [--bench B] [--id ID] [--mode predict|run|N]
+ *          [--rate HZ] [--duration S] [--ramp S]
+ *          [--harm AXIS:AMP:FREQ:PHASE]... [--offset AXIS:V] [--many AXIS:N]
+ *          [--record N] [--twice] [--expect STATE[:REASON]] [--timeout S]
+ *
+ * Numbers go through strtod, so "nan", "inf" and "-inf" are accepted.
+ * AXIS is theta, x or y (SI units). Prints the final status as
+ * "STATE REASON message"; exits 0 when it matches --expect, 1 otherwise.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "trishake/ddsclient.h"
+
+typedef struct harm_list {
+  trishake_Harmonic h[1024];
+  uint32_t n;
+} harm_list;
+
+static int axis_index(const char *s) {
+  return !strncmp(s, "theta:", 6) ? 0 : !strncmp(s, "x:", 2) ? 1 : !strncmp(s, "y:", 2) ? 2 : -1;
+}
+
+static const char *after_colon(const char *s) {
+  const char *c = strchr(s, ':');
+  return c ? c + 1 : "";
+}
+
+static trishake_Axis *axis_of(trishake_ProfileRequest *rq, int a) {
+  return a == 0 ? &rq->theta : a == 1 ? &rq->x : &rq->y;
+}
+
+static int usage(void) {
+  fprintf(stderr, "rawpub: bad arguments (see the comment at the top of rawpub.c)\n");
+  return 2;
+}
+
+/* Waits for the final status of `id` from client `client`; returns 1 and
+ * fills *out (strings copied into msg) when it came. */
+static int wait_final(tsdc_session *s, const char *id, double timeout_s, trishake_RequestState *st,
+                      trishake_Reason *reason, char *msg, size_t msg_size) {
+  double deadline = tsdc_now_s() + timeout_s;
+  while (tsdc_now_s() < deadline) {
+    void *samples[16] = {NULL};
+    dds_sample_info_t infos[16];
+    dds_return_t n = dds_take(s->rd_status, samples, infos, 16, 16);
+    int got = 0;
+    for (dds_return_t i = 0; i < n; i++) {
+      const trishake_RequestStatus *r = samples[i];
+      if (!infos[i].valid_data || strcmp(r->request_id, id) || strcmp(r->client_name, s->client_name))
+        continue;
+      if (r->state == trishake_REQ_REJECTED || r->state == trishake_REQ_DONE ||
+          r->state == trishake_REQ_ABORTED || r->state == trishake_REQ_FAILED) {
+        *st = r->state;
+        *reason = r->reason;
+        snprintf(msg, msg_size, "%s", r->message);
+        got = 1;
+      }
+    }
+    if (n > 0)
+      dds_return_loan(s->rd_status, samples, n);
+    if (got)
+      return 1;
+    dds_sleepfor(DDS_MSECS(5));
+  }
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  uint32_t domain = 0;
+  const char *bench = "bench-1", *id = NULL, *expect = NULL;
+  double timeout_s = 10;
+  int twice = 0;
+  uint32_t record_n = 0;
+  static harm_list harm[3];
+  trishake_ProfileRequest rq;
+  memset(&rq, 0, sizeof rq);
+  rq.mode = trishake_MODE_PREDICT;
+  rq.rate_hz = 1000;
+  rq.duration_s = 0.5;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!v)
+      return usage();
+    i++;
+    if (!strcmp(a, "--domain"))
+      domain = (uint32_t)atoi(v);
+    else if (!strcmp(a, "--bench"))
+      bench = v;
+    else if (!strcmp(a, "--id"))
+      id = v;
+    else if (!strcmp(a, "--mode"))
+      rq.mode = !strcmp(v, "predict") ? trishake_MODE_PREDICT
+                : !strcmp(v, "run")   ? trishake_MODE_RUN
+                                      : (trishake_Mode)atoi(v);
+    else if (!strcmp(a, "--rate"))
+      rq.rate_hz = strtod(v, NULL);
+    else if (!strcmp(a, "--duration"))
+      rq.duration_s = strtod(v, NULL);
+    else if (!strcmp(a, "--ramp"))
+      rq.ramp_s = strtod(v, NULL);
+    else if (!strcmp(a, "--harm") || !strcmp(a, "--many") || !strcmp(a, "--offset")) {
+      int ax = axis_index(v);
+      if (ax < 0)
+        return usage();
+      const char *rest = after_colon(v);
+      if (!strcmp(a, "--offset")) {
+        axis_of(&rq, ax)->offset = strtod(rest, NULL);
+        continue;
+      }
+      uint32_t count = !strcmp(a, "--many") ? (uint32_t)atoi(rest) : 1;
+      for (uint32_t k = 0; k < count && harm[ax].n < 1024; k++) {
+        trishake_Harmonic *h = &harm[ax].h[harm[ax].n++];
+        if (!strcmp(a, "--many")) {
+          h->amp = 1e-6;
+          h->freq_hz = 1.0 + k % 50;
+          h->phase_rad = 0;
+        } else {
+          char *end = NULL;
+          h->amp = strtod(rest, &end);
+          h->freq_hz = end && *end == ':' ? strtod(end + 1, &end) : 0;
+          h->phase_rad = end && *end == ':' ? strtod(end + 1, &end) : 0;
+        }
+      }
+    } else if (!strcmp(a, "--record"))
+      record_n = (uint32_t)atoi(v);
+    else if (!strcmp(a, "--twice"))
+      twice = atoi(v);
+    else if (!strcmp(a, "--expect"))
+      expect = v;
+    else if (!strcmp(a, "--timeout"))
+      timeout_s = strtod(v, NULL);
+    else
+      return usage();
+  }
+  char err[256];
+  tsdc_session s;
+  /* Open on the real bench so the session waits for that server, then
+   * send whatever bench id the test asked for. */
+  if (tsdc_session_open(&s, domain, "bench-1", "rawpub", TSDC_USE_SUBMIT, err, sizeof err) < 0) {
+    fprintf(stderr, "rawpub: %s\n", err);
+    return 2;
+  }
+  if (tsdc_wait_server(&s, timeout_s, NULL, err, sizeof err) != TSDC_OK) {
+    fprintf(stderr, "rawpub: %s\n", err);
+    tsdc_session_close(&s);
+    return 2;
+  }
+  char gen_id[TSDC_ID_MAX];
+  tsdc_make_id(&s, gen_id, sizeof gen_id);
+  rq.bench_id = (char *)bench;
+  rq.request_id = (char *)(id ? id : gen_id);
+  rq.client_name = s.client_name;
+  rq.reply_partition = s.reply_partition;
+  for (int ax = 0; ax < 3; ax++) {
+    axis_of(&rq, ax)->harmonics._buffer = harm[ax].h;
+    axis_of(&rq, ax)->harmonics._length = axis_of(&rq, ax)->harmonics._maximum = harm[ax].n;
+  }
+  static double rec[4096];
+  rq.record.dt_s = 0.01;
+  rq.record.x_m._buffer = rec;
+  rq.record.x_m._length = rq.record.x_m._maximum = record_n < 4096 ? record_n : 4096;
+  trishake_RequestState st = trishake_REQ_QUEUED;
+  trishake_Reason reason = trishake_REASON_NONE;
+  char msg[1024] = "";
+  int rc = 1;
+  for (int round = 0; round <= twice; round++) {
+    if (dds_write(s.wr_request, &rq) < 0 ||
+        !wait_final(&s, rq.request_id, timeout_s, &st, &reason, msg, sizeof msg)) {
+      fprintf(stderr, "rawpub: no final status for %s\n", rq.request_id);
+      tsdc_session_close(&s);
+      return 1;
+    }
+  }
+  printf("%s %s %s\n", tsw_state_name(st), tsw_reason_name(reason), msg);
+  if (expect) {
+    char want[128];
+    snprintf(want, sizeof want, "%s", expect);
+    char *colon = strchr(want, ':');
+    if (colon)
+      *colon = 0;
+    rc = strcmp(want, tsw_state_name(st)) == 0 &&
+                 (!colon || strcmp(colon + 1, tsw_reason_name(reason)) == 0)
+             ? 0
+             : 1;
+  } else {
+    rc = 0;
+  }
+  tsdc_session_close(&s);
+  return rc;
+}
