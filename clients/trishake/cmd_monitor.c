@@ -17,7 +17,7 @@ static void on_signal(int sig) {
   stop_requested = 1;
 }
 
-enum { OPT_DURATION = TSC_DDS_OPT_FIRST_FREE, OPT_CSV };
+enum { OPT_DURATION = TSC_DDS_OPT_FIRST_FREE, OPT_CSV, OPT_EVERY };
 
 #define CSV_HEADER                                                                                \
   "kind,time_s,bench_id,seq,mode,request_id,samples_done,samples_total,queue_length,"            \
@@ -25,14 +25,16 @@ enum { OPT_DURATION = TSC_DDS_OPT_FIRST_FREE, OPT_CSV };
   "tau1_N,tau2_N,tau3_N,state,reason,status_seq,message\n"
 
 static const char help[] =
-    "usage: trishake monitor [--bench ID] [--domain N] [--duration S] [--csv]\n"
+    "usage: trishake monitor [--bench ID] [--domain N] [--duration S] [--every S] [--csv]\n"
     "\n"
     "Follows a bench: its state (as the daemon publishes it, 50 Hz by default), every\n"
     "request status, and the server description. Runs until --duration S has passed\n"
     "or Ctrl-C.\n"
     "\n"
     "Readable output (default): one line per request status and per server\n"
-    "description, and the bench state once a second (mm, deg, N).\n"
+    "description, and the bench state (mm, deg, N) every --every seconds while the\n"
+    "bench moves (default 0.1), once a second while it is idle, and whenever its\n"
+    "mode changes.\n"
     "\n"
     "--csv: one row per event, header first, all SI:\n"
     "  " CSV_HEADER "  kind = state (a BenchState: seq is BenchState.seq, time_s the daemon's\n"
@@ -40,6 +42,7 @@ static const char help[] =
     "  REASON_*, status_seq, message; time_s this monitor's monotonic clock), or\n"
     "  info (the server description arrived). Fields a kind lacks are empty.\n"
     "\n" TSC_DDS_HELP "  --duration S      stop after S seconds (default: until Ctrl-C)\n"
+    "  --every S         readable state lines this often while moving (default 0.1)\n"
     "  --csv             machine-readable output, see above\n"
     "  -h, --help        this help\n"
     "\n"
@@ -47,7 +50,9 @@ static const char help[] =
 
 typedef struct ctx {
   bool csv;
+  double every_s;     /* readable state interval while the bench moves */
   double next_line_s;
+  int last_mode;      /* BenchMode of the last printed line; -1 before the first */
   uint64_t states;
 } ctx;
 
@@ -72,17 +77,22 @@ static void on_state(void *p, const trishake_BenchState *st) {
            st->rhodot_mps[1], st->rhodot_mps[2], st->tau_N[0], st->tau_N[1], st->tau_N[2]);
     return;
   }
+  /* A person watching wants to see the motion, not 50 lines a second, and
+   * never to miss the moment the bench starts, stops or faults. */
   double now = tsdc_now_s();
-  if (now < c->next_line_s)
+  const bool changed = (int)st->mode != c->last_mode;
+  if (!changed && now < c->next_line_s)
     return;
-  c->next_line_s = now + 1.0;
-  printf("%s #%llu %-18s %-24s %llu/%llu queue=%u x=%.3f mm y=%.3f mm theta=%.3f deg "
-         "tau=[%.1f %.1f %.1f] N\n",
+  c->last_mode = (int)st->mode;
+  c->next_line_s = now + (st->mode == trishake_BENCH_IDLE ? 1.0 : c->every_s);
+  printf("%s #%llu %-13s %-24s %llu/%llu queue=%u x=%.3f mm y=%.3f mm theta=%.3f deg "
+         "rho=[%.3f %.3f %.3f] mm tau=[%.1f %.1f %.1f] N\n",
          st->bench_id, (unsigned long long)st->seq, tsw_bench_mode_name(st->mode) + 6,
          st->request_id[0] ? st->request_id : "-", (unsigned long long)st->samples_done,
          (unsigned long long)st->samples_total, (unsigned)st->queue_length, 1e3 * st->pose[1],
-         1e3 * st->pose[2], st->pose[0] * 57.29577951308232, st->tau_N[0], st->tau_N[1],
-         st->tau_N[2]);
+         1e3 * st->pose[2], st->pose[0] * 57.29577951308232, 1e3 * st->rho_m[0],
+         1e3 * st->rho_m[1], 1e3 * st->rho_m[2], st->tau_N[0], st->tau_N[1], st->tau_N[2]);
+  fflush(stdout);
 }
 
 static void on_status(void *p, const trishake_RequestStatus *st) {
@@ -123,13 +133,14 @@ int tsc_cmd_monitor(int argc, char **argv) {
       TSC_DDS_LONG_OPTIONS,
       {"duration", required_argument, NULL, OPT_DURATION},
       {"csv", no_argument, NULL, OPT_CSV},
+      {"every", required_argument, NULL, OPT_EVERY},
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
   };
   tsc_dds_target target;
   tsc_dds_target_init(&target);
   double duration_s = 0;
-  ctx cx = {.csv = false, .next_line_s = 0, .states = 0};
+  ctx cx = {.csv = false, .every_s = 0.1, .next_line_s = 0, .last_mode = -1, .states = 0};
   opterr = 0;
   int c;
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
@@ -144,6 +155,9 @@ int tsc_cmd_monitor(int argc, char **argv) {
       cx.csv = true;
     else if (c == OPT_DURATION) {
       if (tsc_dds_parse_seconds(cmd, "--duration", optarg, 0.001, &duration_s) < 0)
+        return TSC_EXIT_USAGE;
+    } else if (c == OPT_EVERY) {
+      if (tsc_dds_parse_seconds(cmd, "--every", optarg, 0.001, &cx.every_s) < 0)
         return TSC_EXIT_USAGE;
     } else {
       return tsc_cli_bad_option(cmd, c, argv);
