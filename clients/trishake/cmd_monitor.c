@@ -33,8 +33,9 @@ static const char help[] =
     "\n"
     "Readable output (default): one line per request status and per server\n"
     "description, and the bench state (mm, deg, N) every --every seconds while the\n"
-    "bench moves (default 0.1), once a second while it is idle, and whenever its\n"
-    "mode changes.\n"
+    "bench moves (default 0.07), once a second while it is idle, and whenever its\n"
+    "mode changes. These lines sample the motion: a profile whose period divides the\n"
+    "interval looks frozen (0.1 s would freeze a 10 Hz profile); --csv has every state.\n"
     "\n"
     "--csv: one row per event, header first, all SI:\n"
     "  " CSV_HEADER "  kind = state (a BenchState: seq is BenchState.seq, time_s the daemon's\n"
@@ -42,7 +43,7 @@ static const char help[] =
     "  REASON_*, status_seq, message; time_s this monitor's monotonic clock), or\n"
     "  info (the server description arrived). Fields a kind lacks are empty.\n"
     "\n" TSC_DDS_HELP "  --duration S      stop after S seconds (default: until Ctrl-C)\n"
-    "  --every S         readable state lines this often while moving (default 0.1)\n"
+    "  --every S         readable state lines this often while moving (default 0.07)\n"
     "  --csv             machine-readable output, see above\n"
     "  -h, --help        this help\n"
     "\n"
@@ -140,7 +141,7 @@ int tsc_cmd_monitor(int argc, char **argv) {
   tsc_dds_target target;
   tsc_dds_target_init(&target);
   double duration_s = 0;
-  ctx cx = {.csv = false, .every_s = 0.1, .next_line_s = 0, .last_mode = -1, .states = 0};
+  ctx cx = {.csv = false, .every_s = 0.07, .next_line_s = 0, .last_mode = -1, .states = 0};
   opterr = 0;
   int c;
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
