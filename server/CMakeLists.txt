@@ -16,11 +16,13 @@ add_executable(trishaked
   src/pacing.c
   src/monitor.c
   src/control.c
+  src/record_play.c
 )
 # POSIX.1-2008: clock_nanosleep, sigwait, strsignal (the tree is strict C11).
 target_compile_definitions(trishaked PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)
 find_package(Threads REQUIRED)
-target_link_libraries(trishaked PRIVATE trishake_wire trishake_io trishake_model Threads::Threads m)
+target_link_libraries(trishaked PRIVATE trishake_wire trishake_io trishake_records trishake_model
+  Threads::Threads m)
 
 # The loopback Cyclone configuration tests and demos use.
 set(TRISHAKE_CYCLONE_LOOPBACK ${CMAKE_CURRENT_SOURCE_DIR}/etc/cyclonedds-loopback.xml

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "record_play.h"
 #include "server.h"
 
 double tsd_now_s(void) {
@@ -58,6 +59,7 @@ void tsd_request_free(tsd_request *r) {
     return;
   for (int a = 0; a < 3; a++)
     free(r->harm[a]);
+  tsd_record_release(r);
   free(r);
 }
 

@@ -63,6 +63,8 @@ static const setting settings[] = {
      "longest profile accepted, s (default 3600)"},
     {"max_harmonics", "--max-harmonics", K_U32, OFF(max_harmonics), 1, TSK_MAX_HARMONICS,
      "harmonics per axis accepted (default 256)"},
+    {"max_record_samples", "--max-record-samples", K_U32, OFF(max_record_samples), 2, 100000000,
+     "samples per channel of a sampled record accepted (default 2000000: 100 s at 20 kHz)"},
     {"predict_workers", "--predict-workers", K_U32, OFF(predict_workers), 1, 64,
      "predictions delivered concurrently (default 4)"},
     {"cache_mb", "--cache-mb", K_U32, OFF(cache_mb), 0, 65536,
@@ -95,6 +97,7 @@ static void defaults(tsd_config *c) {
   c->max_rate_hz = 20000;
   c->max_duration_s = 3600;
   c->max_harmonics = TSK_MAX_HARMONICS;
+  c->max_record_samples = 2000000;
   c->predict_workers = 4;
   c->cache_mb = 256;
   c->client_timeout_s = 10;

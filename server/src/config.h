@@ -25,6 +25,7 @@ typedef struct tsd_config {
   double max_rate_hz;
   double max_duration_s;
   uint32_t max_harmonics;   /* per axis */
+  uint32_t max_record_samples; /* per channel of a sampled record */
   uint32_t predict_workers; /* threads delivering predictions concurrently */
   uint32_t cache_mb;        /* memory for keeping predictions between pass and delivery */
   double client_timeout_s;  /* a predict client that takes nothing this long is lost */

@@ -14,6 +14,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <gsl/gsl_errno.h>
+
 #include "dds_setup.h"
 #include "dispatch.h"
 #include "monitor.h"
@@ -137,6 +139,9 @@ static void shutdown_all(tsd_server *srv) {
 }
 
 int main(int argc, char **argv) {
+  /* GSL's default error handler aborts the process; the records library
+   * checks every GSL return itself, so a bad record becomes a rejection. */
+  gsl_set_error_handler_off();
   tsd_server *srv = calloc(1, sizeof *srv);
   if (!srv) {
     fprintf(stderr, "trishaked: out of memory\n");

@@ -183,7 +183,7 @@ dds_return_t tsd_server_info_publish(tsd_server *srv) {
   si.max_rate_hz = c->max_rate_hz;
   si.max_duration_s = c->max_duration_s;
   si.max_harmonics = c->max_harmonics;
-  si.max_record_samples = 0; /* records are not served yet (README) */
+  si.max_record_samples = c->max_record_samples;
   dds_return_t rc = dds_write(srv->wr_info, &si);
   if (rc < 0)
     tsd_logf(&srv->log, TSD_ERROR, "writing ServerInfo: %s", dds_strretcode(rc));

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "record_play.h"
 #include "routes.h"
 
 __attribute__((format(printf, 3, 4))) static int
@@ -99,11 +100,6 @@ int tsd_validate_fields(const tsd_server *srv, const trishake_ProfileRequest *rq
                   rq->duration_s, rq->ramp_s);
   if (check_axes(srv, rq, v))
     return -1;
-  if (rq->record.theta_rad._length || rq->record.x_m._length || rq->record.y_m._length)
-    return reject(v, trishake_REASON_RECORD_INVALID,
-                  "record: this server does not play sampled records (ServerInfo."
-                  "max_record_samples = 0); send harmonics");
-
   tsk_diag diag = {{0}};
   uint64_t n = 0;
   if (tsk_sample_count(rq->rate_hz, rq->duration_s, &n, &diag) < 0)
@@ -133,6 +129,10 @@ int tsd_validate_fields(const tsd_server *srv, const trishake_ProfileRequest *rq
      * profile does (w = 0 with zero first and second derivatives). */
     r->profile.ramp_s = fmin(c->default_ramp_s, r->profile.duration_s / 2);
     r->server_ramp = true;
+  }
+  if (tsd_record_present(rq) && tsd_record_attach(r, rq, c->max_record_samples, v) < 0) {
+    tsd_request_free(r);
+    return -1;
   }
   if (tsk_profile_validate(&r->profile, &diag) < 0) {
     tsd_request_free(r);

@@ -7,7 +7,8 @@
  *   rawpub --domain N [--bench B] [--id ID] [--mode predict|run|N]
  *          [--rate HZ] [--duration S] [--ramp S]
  *          [--harm AXIS:AMP:FREQ:PHASE]... [--offset AXIS:V] [--many AXIS:N]
- *          [--record N] [--twice] [--expect STATE[:REASON]] [--timeout S]
+ *          [--record N] [--record-defect nan|mismatch|dt0|inf-dt]
+ *          [--twice] [--expect STATE[:REASON]] [--timeout S]
  *
  * Numbers go through strtod, so "nan", "inf" and "-inf" are accepted.
  * AXIS is theta, x or y (SI units). Prints the final status as
@@ -80,6 +81,7 @@ int main(int argc, char **argv) {
   double timeout_s = 10;
   int twice = 0;
   uint32_t record_n = 0;
+  const char *record_defect = NULL;
   static harm_list harm[3];
   trishake_ProfileRequest rq;
   memset(&rq, 0, sizeof rq);
@@ -132,6 +134,8 @@ int main(int argc, char **argv) {
       }
     } else if (!strcmp(a, "--record"))
       record_n = (uint32_t)atoi(v);
+    else if (!strcmp(a, "--record-defect"))
+      record_defect = v;
     else if (!strcmp(a, "--twice"))
       twice = atoi(v);
     else if (!strcmp(a, "--expect"))
@@ -164,10 +168,26 @@ int main(int argc, char **argv) {
     axis_of(&rq, ax)->harmonics._buffer = harm[ax].h;
     axis_of(&rq, ax)->harmonics._length = axis_of(&rq, ax)->harmonics._maximum = harm[ax].n;
   }
-  static double rec[4096];
+  /* A record: 1 mm at 1 Hz in x, sampled at 100 Hz; --record-defect breaks
+   * it the way a foreign peer could. */
+  enum { REC_MAX = 8192 };
+  static double rec[REC_MAX], rec_y[REC_MAX];
+  const uint32_t rn = record_n < REC_MAX ? record_n : REC_MAX;
   rq.record.dt_s = 0.01;
+  for (uint32_t k = 0; k < rn; k++)
+    rec[k] = rec_y[k] = 1e-3 * sin(2 * 3.14159265358979323846 * 0.01 * k);
   rq.record.x_m._buffer = rec;
-  rq.record.x_m._length = rq.record.x_m._maximum = record_n < 4096 ? record_n : 4096;
+  rq.record.x_m._length = rq.record.x_m._maximum = rn;
+  if (record_defect && !strcmp(record_defect, "nan") && rn > 3)
+    rec[rn / 2] = NAN;
+  if (record_defect && !strcmp(record_defect, "mismatch") && rn > 1) {
+    rq.record.y_m._buffer = rec_y;
+    rq.record.y_m._length = rq.record.y_m._maximum = rn - 1;
+  }
+  if (record_defect && !strcmp(record_defect, "dt0"))
+    rq.record.dt_s = 0.0;
+  if (record_defect && !strcmp(record_defect, "inf-dt"))
+    rq.record.dt_s = INFINITY;
   trishake_RequestState st = trishake_REQ_QUEUED;
   trishake_Reason reason = trishake_REASON_NONE;
   char msg[1024] = "";

@@ -2,7 +2,7 @@
 # Every kind of bad request is refused with its reason and a message naming
 # the field or limit, nothing of it is sent, and the daemon keeps serving.
 . "$(dirname "$0")/harness.sh"
-start_daemon 62 --max-duration 100
+start_daemon 62 --max-duration 100 --max-record-samples 4000
 
 # reject NAME REASON MODE PROFILE-FLAGS...: submit must exit 5 with REASON
 # and write no output file.
@@ -55,7 +55,15 @@ raw nan-ramp REQ_REJECTED:REASON_INVALID_FIELD $H --ramp nan
 raw long-ramp REQ_REJECTED:REASON_INVALID_FIELD $H --ramp 0.3 --duration 0.5
 raw empty-harmonics REQ_REJECTED:REASON_INVALID_FIELD
 raw oversized-harmonics REQ_REJECTED:REASON_TOO_MANY_HARMONICS --many x:300
-raw record REQ_REJECTED:REASON_RECORD_INVALID $H --record 10
+# Sampled records: a good one is played; each defect a peer could send is refused.
+raw record-ok REQ_DONE:REASON_NONE --record 50
+raw record-with-harmonics REQ_DONE:REASON_NONE $H --record 50
+raw record-nan REQ_REJECTED:REASON_RECORD_INVALID --record 50 --record-defect nan
+raw record-mismatch REQ_REJECTED:REASON_RECORD_INVALID --record 50 --record-defect mismatch
+raw record-dt0 REQ_REJECTED:REASON_RECORD_INVALID --record 50 --record-defect dt0
+raw record-inf-dt REQ_REJECTED:REASON_RECORD_INVALID --record 50 --record-defect inf-dt
+raw record-one-sample REQ_REJECTED:REASON_RECORD_INVALID --record 1
+raw record-too-long REQ_REJECTED:REASON_RECORD_INVALID --record 5000
 # An enum value outside Mode never reaches the daemon: Cyclone's reader
 # drops the sample when deserialising it. The daemon must just go on.
 if timeout 30 "$TESTBIN/rawpub" --domain "$DOMAIN" --timeout 2 $H --mode 7 >/dev/null 2>&1; then
