@@ -12,7 +12,7 @@ function(tsk_add_unit_test name source)
   set_tests_properties(${name} PROPERTIES TIMEOUT 120)
 endfunction()
 
-set(areas model io cli records)
+set(areas model io cli records records-cli)
 if(TRISHAKE_DDS)
   list(APPEND areas dds fastdds)
 endif()

@@ -11,3 +11,18 @@ add_library(trishake_client STATIC
 )
 target_include_directories(trishake_client PUBLIC include PRIVATE src)
 target_link_libraries(trishake_client PUBLIC trishake_model)
+
+# trishake_client_records: the record options and their motion (records.h),
+# and the gnuplot pictures of a played record. Separate from trishake_client
+# so that commands without records need neither GSL nor gnuplot.
+add_library(trishake_client_records STATIC
+  src/record_args.c
+  src/record_motion.c
+  src/plot.c
+  src/plot_data.c
+  src/plot_script.c
+)
+target_include_directories(trishake_client_records PUBLIC include PRIVATE src)
+target_link_libraries(trishake_client_records PUBLIC trishake_client trishake_records)
+# posix_spawn, mkdtemp, waitpid under strict C11.
+set_source_files_properties(src/plot.c PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)

@@ -22,3 +22,18 @@ if(TRISHAKE_DDS)
   target_compile_definitions(trishake PRIVATE TRISHAKE_HAVE_DDS)
 endif()
 # ---- end of DDS subcommands ---------------------------------------------
+
+# ---- records: synth, predict --record, replay (issue 5) ----------------
+target_sources(trishake PRIVATE cmd_synth.c)
+target_link_libraries(trishake PRIVATE trishake_client_records)
+if(TRISHAKE_DDS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+  set(TSC_REPLAY_SOURCES cmd_replay.c replay_inputs.c replay_record.c replay_submit.c
+    replay_report.c replay_progress.c)
+  target_sources(trishake PRIVATE ${TSC_REPLAY_SOURCES})
+  target_link_libraries(trishake PRIVATE PkgConfig::JANSSON)
+  # POSIX.1-2008 for opendir, mkdir, isatty under strict C11.
+  set_source_files_properties(${TSC_REPLAY_SOURCES} PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
+endif()
+# ---- end of records -----------------------------------------------------

@@ -1,6 +1,7 @@
 /* trishake predict: inverse dynamics of a profile with the local model,
  * CSV on --out (or stdout), summary on stderr. */
 #include "commands.h"
+#include "trishake/client_record.h"
 
 #include <getopt.h>
 #include <stdio.h>
@@ -17,13 +18,13 @@ enum { TSC__OPT_ROBOT = TSC_OPT_PROFILE_END };
 static const char tsc__predict_help[] =
     "usage: trishake predict [--profile NAME] [--x SPEC]... [--y SPEC]... [--theta SPEC]...\n"
     "                        [--rate HZ] [--duration S] [--ramp S] [--robot FILE]\n"
-    "                        [--out FILE|-]\n"
+    "                        [--record FILE [record options]] [--out FILE|-]\n"
     "\n"
     "Predicts actuator displacements, rates, accelerations and forces of a platform\n"
     "motion with the local dynamics model. Writes one CSV row per sample (all SI) to\n"
     "--out (default stdout) and a summary of peaks, margins and broken limits to\n"
     "stderr.\n"
-    "\n" TSC_PROFILE_HELP "\n"
+    "\n" TSC_PROFILE_HELP "\n" TSC_RECORD_HELP "\n"
     "Other options:\n"
     "  --robot FILE      robot description (JSON; default: the paper's robot)\n"
     "  -o, --out FILE    write the CSV to FILE (a regular file is written as FILE.tmp\n"
@@ -35,6 +36,7 @@ static const char tsc__predict_help[] =
 
 typedef struct tsc__predict_opts {
   tsc_profile_args profile;
+  tsc_record_args record;
   const char *robot_path; /* NULL: the paper's robot */
   const char *out_path;   /* NULL or "-": stdout */
   int help;
@@ -44,6 +46,7 @@ typedef struct tsc__predict_opts {
 static int tsc__predict_parse(tsc__predict_opts *o, int argc, char **argv) {
   static const struct option opts[] = {
       TSC_PROFILE_LONG_OPTIONS,
+      TSC_RECORD_LONG_OPTIONS,
       {"robot", required_argument, NULL, TSC__OPT_ROBOT},
       {"out", required_argument, NULL, 'o'},
       {"help", no_argument, NULL, 'h'},
@@ -67,7 +70,8 @@ static int tsc__predict_parse(tsc__predict_opts *o, int argc, char **argv) {
       return tsc_cli_bad_option(tsc__predict_cmd, c, argv);
     default: {
       char err[256];
-      int st = tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
+      int st = tsc_record_is_opt(c) ? tsc_record_opt(&o->record, c, optarg, err, sizeof err)
+                                    : tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
       if (st != TSC_EXIT_OK) {
         tsc_cli_error(tsc__predict_cmd, "%s", err);
         return st;
@@ -139,6 +143,7 @@ static int tsc__predict_run(const tsk_model *model, const tsc_profile_view *v, t
 int tsc_cmd_predict(int argc, char **argv) {
   tsc__predict_opts o = {.robot_path = NULL, .out_path = NULL, .help = 0};
   tsc_profile_args_init(&o.profile);
+  tsc_record_args_init(&o.record);
   int st = tsc__predict_parse(&o, argc, argv);
   if (st == TSC_EXIT_OK && o.help) {
     st = fputs(tsc__predict_help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
@@ -148,12 +153,29 @@ int tsc_cmd_predict(int argc, char **argv) {
 
   tsc_profile_view view;
   char err[256];
+  tsr_record *disp = NULL; /* the record, until the motion takes it over */
+  if (st == TSC_EXIT_OK && o.record.path) {
+    st = tsc_record_load(&o.record, o.record.path, &disp, err, sizeof err);
+    if (st != TSC_EXIT_OK) tsc_cli_error(tsc__predict_cmd, "%s", err);
+  }
   if (st == TSC_EXIT_OK) {
-    st = tsc_profile_args_view(&o.profile, &view, err, sizeof err);
+    st = tsc_record_view(&o.profile, disp, &view, err, sizeof err);
     if (st != TSC_EXIT_OK) tsc_cli_error(tsc__predict_cmd, "%s", err);
   }
   tsk_model model;
   if (st == TSC_EXIT_OK) st = tsc_cli_load_model(tsc__predict_cmd, o.robot_path, &model);
+  tsc_record_motion motion = {0};
+  if (st == TSC_EXIT_OK && disp) {
+    st = tsc_record_motion_bind(&motion, &o.record, disp, &model, &view, err, sizeof err);
+    disp = NULL;
+    if (st != TSC_EXIT_OK) tsc_cli_error(tsc__predict_cmd, "%s", err);
+  }
+  tsr_record_free(disp);
+  if (st == TSC_EXIT_OK && motion.disp) {
+    char line[256];
+    tsc_record_describe_scale(&motion, line, sizeof line);
+    (void)fprintf(stderr, "trishake predict: %s: %s\n", o.record.path, line);
+  }
 
   tsc_output out;
   if (st == TSC_EXIT_OK) {
@@ -161,6 +183,7 @@ int tsc_cmd_predict(int argc, char **argv) {
     if (st != TSC_EXIT_OK) tsc_cli_error(tsc__predict_cmd, "%s", err);
   }
   if (st != TSC_EXIT_OK) {
+    tsc_record_motion_free(&motion);
     tsc_profile_args_free(&o.profile);
     return st;
   }
@@ -182,6 +205,7 @@ int tsc_cmd_predict(int argc, char **argv) {
     else if (summary.n_violated > 0)
       st = TSC_EXIT_LIMIT;
   }
+  tsc_record_motion_free(&motion);
   tsc_profile_args_free(&o.profile);
   return st;
 }

@@ -6,7 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "dds_cli.h"
+#include "replay.h" /* the record's one submission step, shared with replay */
 
 static const char *const cmd = "submit";
 
@@ -16,14 +16,15 @@ static const char help[] =
     "usage: trishake submit [--profile NAME] [--x SPEC]... [--y SPEC]... [--theta SPEC]...\n"
     "                       [--rate HZ] [--duration S] [--ramp S] [--mode predict|run]\n"
     "                       [--bench ID] [--domain N] [--timeout S] [--request-id ID]\n"
-    "                       [--out FILE|-]\n"
+    "                       [--record FILE [record options]] [--out FILE|-]\n"
     "\n"
     "Sends a profile to the trishake daemon serving --bench and writes the commands\n"
     "and forces it returns, one CSV row per sample, exactly as `trishake predict`\n"
     "writes them. --mode predict (default) computes as fast as this client reads;\n"
     "--mode run drives the bench in real time (a run without --ramp gets the\n"
     "server's default ramp, and says so). Progress on stderr when it is a terminal.\n"
-    "\n" TSC_PROFILE_HELP "\n"
+    "\n" TSC_PROFILE_HELP "\n" TSC_RECORD_HELP
+    "  (--scale auto fits to the robot and limits of the daemon's ServerInfo)\n\n"
     "Other options:\n"
     "  --mode MODE       predict or run (default predict)\n" TSC_DDS_HELP
     "  --timeout S       give up after S seconds (default: 30 + the duration)\n"
@@ -37,6 +38,7 @@ static const char help[] =
 
 typedef struct opts {
   tsc_profile_args profile;
+  tsc_record_args record;
   tsc_dds_target target;
   trishake_Mode mode;
   double timeout_s; /* < 0: default */
@@ -48,6 +50,7 @@ typedef struct opts {
 static int parse(opts *o, int argc, char **argv) {
   static const struct option longopts[] = {
       TSC_PROFILE_LONG_OPTIONS,
+      TSC_RECORD_LONG_OPTIONS,
       TSC_DDS_LONG_OPTIONS,
       {"mode", required_argument, NULL, OPT_MODE},
       {"timeout", required_argument, NULL, OPT_TIMEOUT},
@@ -95,7 +98,8 @@ static int parse(opts *o, int argc, char **argv) {
       return tsc_cli_bad_option(cmd, c, argv);
     default: {
       char err[256];
-      int st = tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
+      int st = tsc_record_is_opt(c) ? tsc_record_opt(&o->record, c, optarg, err, sizeof err)
+                                    : tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
       if (st != TSC_EXIT_OK) {
         tsc_cli_error(cmd, "%s", err);
         return st;
@@ -164,10 +168,36 @@ static int report(tsdc_outcome oc, const tsdc_submit_result *res, const sink *k,
   return tsc_dds_exit(oc);
 }
 
-static int submit(opts *o, const tsc_profile_view *v) {
+/* Fits `disp` to the daemon's robot (taking it over) and binds it to v. */
+static int bind_record(tsdc_session *s, const opts *o, tsr_record *disp, tsc_profile_view *v,
+                       tsc_record_motion *m, tsc_replay_server *server) {
+  char err[512];
+  tsk_model model;
+  tsk_diag diag = {{0}};
+  int st = TSC_EXIT_OK;
+  if (tsc_replay_server_info(s, server, err, sizeof err) != 0 ||
+      tsk_model_init(&model, &server->robot, &diag) != TSK_OK) {
+    tsc_cli_error(cmd, "%s", diag.msg[0] ? diag.msg : err);
+    tsr_record_free(disp);
+    return TSC_EXIT_ERROR;
+  }
+  st = tsc_record_motion_bind(m, &o->record, disp, &model, v, err, sizeof err);
+  if (st != TSC_EXIT_OK) {
+    tsc_cli_error(cmd, "%s", err);
+    return st;
+  }
+  tsc_record_describe_scale(m, err, sizeof err);
+  fprintf(stderr, "trishake %s: %s: %s\n", cmd, o->record.path, err);
+  return TSC_EXIT_OK;
+}
+
+static int submit(opts *o, tsc_profile_view *v, tsr_record *disp) {
   tsdc_session s;
   int st = tsc_dds_open(cmd, &o->target, TSDC_USE_SUBMIT, &s);
-  if (st != TSC_EXIT_OK) return st;
+  if (st != TSC_EXIT_OK) {
+    tsr_record_free(disp);
+    return st;
+  }
   double timeout = o->timeout_s >= 0 ? o->timeout_s : 30.0 + v->profile.duration_s;
   double t0 = tsdc_now_s();
   char err[512] = "";
@@ -175,13 +205,21 @@ static int submit(opts *o, const tsc_profile_view *v) {
   if (oc != TSDC_OK) {
     tsc_cli_error(cmd, "%s", err);
     tsdc_session_close(&s);
+    tsr_record_free(disp);
     return tsc_dds_exit(oc);
+  }
+  tsc_record_motion motion = {0};
+  tsc_replay_server server;
+  if (disp && (st = bind_record(&s, o, disp, v, &motion, &server)) != TSC_EXIT_OK) {
+    tsdc_session_close(&s);
+    return st;
   }
   tsc_output out;
   st = tsc_output_open(&out, o->out_path, err, sizeof err);
   if (st != TSC_EXIT_OK) {
     tsc_cli_error(cmd, "%s", err);
     tsdc_session_close(&s);
+    tsc_record_motion_free(&motion);
     return st;
   }
   sink k = {.out = &out, .progress = isatty(STDERR_FILENO) != 0, .state = "SUBMITTED"};
@@ -192,8 +230,11 @@ static int submit(opts *o, const tsc_profile_view *v) {
                          .timeout_s = timeout - (tsdc_now_s() - t0),
                          .request_id = o->request_id};
   tsdc_submit_result res;
-  oc = tsdc_submit(&s, &so, &cb, &res, err, sizeof err);
+  oc = motion.disp ? tsc_replay_submit(&s, &server, o->mode, v, motion.disp, so.timeout_s, &cb,
+                                        &res, err, sizeof err)
+                   : tsdc_submit(&s, &so, &cb, &res, err, sizeof err);
   tsdc_session_close(&s);
+  tsc_record_motion_free(&motion);
   /* Only a complete answer becomes the output file: anything else would
    * look like a result and is not one. An aborted run that ramped down is
    * complete: its rows are what the bench did, down to rest. */
@@ -212,18 +253,25 @@ static int submit(opts *o, const tsc_profile_view *v) {
 int tsc_cmd_submit(int argc, char **argv) {
   opts o = {.mode = trishake_MODE_PREDICT, .timeout_s = -1};
   tsc_profile_args_init(&o.profile);
+  tsc_record_args_init(&o.record);
   tsc_dds_target_init(&o.target);
   int st = parse(&o, argc, argv);
   if (st == TSC_EXIT_OK && o.help) {
     st = fputs(help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
   } else if (st == TSC_EXIT_OK) {
     tsc_profile_view view;
-    char err[256];
-    st = tsc_profile_args_view(&o.profile, &view, err, sizeof err);
-    if (st != TSC_EXIT_OK)
+    char err[512];
+    tsr_record *disp = NULL; /* submit takes it over */
+    if (o.record.path)
+      st = tsc_record_load(&o.record, o.record.path, &disp, err, sizeof err);
+    if (st == TSC_EXIT_OK)
+      st = tsc_record_view(&o.profile, disp, &view, err, sizeof err);
+    if (st != TSC_EXIT_OK) {
       tsc_cli_error(cmd, "%s", err);
-    else
-      st = submit(&o, &view);
+      tsr_record_free(disp);
+    } else {
+      st = submit(&o, &view, disp);
+    }
   }
   tsc_profile_args_free(&o.profile);
   return st;

@@ -12,6 +12,7 @@
 
 int tsc_cmd_predict(int argc, char **argv);
 int tsc_cmd_robot(int argc, char **argv);
+int tsc_cmd_synth(int argc, char **argv);
 
 #ifdef TRISHAKE_HAVE_DDS
 /* Written by the DDS engineer (cmd_submit.c, ...); built and this macro
@@ -20,6 +21,7 @@ int tsc_cmd_submit(int argc, char **argv);
 int tsc_cmd_monitor(int argc, char **argv);
 int tsc_cmd_status(int argc, char **argv);
 int tsc_cmd_abort(int argc, char **argv);
+int tsc_cmd_replay(int argc, char **argv);
 #endif
 
 /* Prints "trishake <cmd>: <message>\n" on stderr: every error a command

@@ -17,11 +17,13 @@ typedef struct tsc__command {
 static const tsc__command tsc__commands[] = {
     {"predict", tsc_cmd_predict, "predict actuator motion and forces of a profile (local model)"},
     {"robot", tsc_cmd_robot, "print the robot description (default or --robot FILE)"},
+    {"synth", tsc_cmd_synth, "write a synthetic (Kanai-Tajimi) earthquake record as AT2"},
 #ifdef TRISHAKE_HAVE_DDS
     {"submit", tsc_cmd_submit, "send a profile to a trishake daemon and collect the result"},
     {"monitor", tsc_cmd_monitor, "follow a bench's state as the daemon publishes it"},
     {"status", tsc_cmd_status, "show the daemons and benches on the network"},
     {"abort", tsc_cmd_abort, "abort a request or everything on a bench"},
+    {"replay", tsc_cmd_replay, "replay earthquake records through the daemon, with a report"},
 #endif
 };
 enum { TSC__NCOMMANDS = sizeof tsc__commands / sizeof tsc__commands[0] };

@@ -99,6 +99,18 @@ static void fill_request(tsdc_session *s, const tsdc_submit_opts *o, const char 
   rq->reply_partition = s->reply_partition;
   rq->mode = o->mode;
   rq->rate_hz = o->rate_hz;
+  if (o->record) {
+    /* The caller's arrays go out as they are: dds_write only reads them. */
+    dds_sequence_double *seq[3] = {&rq->record.theta_rad, &rq->record.x_m, &rq->record.y_m};
+    rq->record.dt_s = o->record->dt_s;
+    for (int a = 0; a < 3; a++) {
+      if (!o->record->chan[a])
+        continue;
+      seq[a]->_buffer = (double *)o->record->chan[a];
+      seq[a]->_length = seq[a]->_maximum = (uint32_t)o->record->n;
+      seq[a]->_release = false;
+    }
+  }
 }
 
 static void free_request(trishake_ProfileRequest *rq) {

@@ -49,10 +49,8 @@ int tsc__axis_add(tsc_axis_args *ax, const tsk_harmonic *h, double offset, char 
   return TSC_EXIT_OK;
 }
 
-/* A positive or non-negative finite number for --rate, --duration, --ramp,
- * with the same full checking as a SPEC field. */
-static int tsc__scalar(const char *opt, const char *arg, bool zero_ok, double *out, char *err,
-                       size_t err_size) {
+int tsc__scalar(const char *opt, const char *arg, bool zero_ok, double *out, char *err,
+                size_t err_size) {
   char *end = NULL;
   errno = 0;
   double v = (arg && *arg && !strchr(" \t\n\v\f\r", *arg)) ? strtod(arg, &end) : 0.0;
@@ -97,6 +95,7 @@ int tsc_profile_opt(tsc_profile_args *a, int opt_id, const char *arg, char *err,
   case TSC_OPT_RATE:
     return tsc__scalar("rate", arg, false, &a->rate_hz, err, err_size);
   case TSC_OPT_DURATION:
+    a->duration_given = true;
     return tsc__scalar("duration", arg, false, &a->duration_s, err, err_size);
   case TSC_OPT_RAMP:
     return tsc__scalar("ramp", arg, true, &a->ramp_s, err, err_size);
@@ -108,7 +107,12 @@ int tsc_profile_opt(tsc_profile_args *a, int opt_id, const char *arg, char *err,
 
 int tsc_profile_args_view(const tsc_profile_args *a, tsc_profile_view *v, char *err,
                           size_t err_size) {
-  if (!a->profile_name && a->n_specs == 0) {
+  return tsc__profile_view(a, true, v, err, err_size);
+}
+
+int tsc__profile_view(const tsc_profile_args *a, bool need_motion, tsc_profile_view *v, char *err,
+                      size_t err_size) {
+  if (need_motion && !a->profile_name && a->n_specs == 0) {
     (void)snprintf(err, err_size, "no motion: give --profile, --x, --y or --theta");
     return TSC_EXIT_USAGE;
   }

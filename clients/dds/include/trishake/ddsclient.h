@@ -69,6 +69,7 @@ typedef struct tsdc_server_info {
   double max_rate_hz, max_duration_s;
   uint32_t block_size, queue_max, max_harmonics;
   tsk_limits limits;
+  trishake_RobotDescription robot; /* the robot it serves (plain values) */
 } tsdc_server_info;
 
 void tsdc_server_info_from_wire(const trishake_ServerInfo *w, tsdc_server_info *out);
@@ -88,9 +89,19 @@ int tsdc_list_servers(tsdc_session *s, double wait_s, double settle_s,
 /* ------------------------------------------------------------------ */
 /* Submit and collect                                                   */
 
+/* A uniformly sampled displacement for ProfileRequest.record, added to the
+ * harmonics; the daemon plays it through the records library's splines
+ * (the same a local `trishake predict --record` builds). */
+typedef struct tsdc_record {
+  double dt_s;           /* > 0 */
+  size_t n;              /* samples of each present channel, >= 2 */
+  const double *chan[3]; /* by TSK_AXIS_*, SI; NULL: absent. Borrowed, not copied */
+} tsdc_record;
+
 typedef struct tsdc_submit_opts {
   trishake_Mode mode;
   const tsk_profile *profile; /* harmonics only (source must be empty) */
+  const tsdc_record *record;  /* NULL: none */
   double rate_hz;
   double timeout_s;           /* the whole request, from submission */
   const char *request_id;     /* NULL: a fresh one */
@@ -138,6 +149,17 @@ typedef struct tsdc_monitor_callbacks {
   void (*info)(void *ctx, const tsdc_server_info *info);
   void *ctx;
 } tsdc_monitor_callbacks;
+
+/* A session's bench id "*" (TSDC_ANY_BENCH) monitors every bench on the
+ * domain; true when `bench_id` is one the pattern takes. */
+#define TSDC_ANY_BENCH "*"
+bool tsdc_bench_matches(const char *pattern, const char *bench_id);
+
+/* The latest BenchState mode (trishake_BenchMode) of each of n benches, -1
+ * where none arrived within wait_s (the session needs TSDC_USE_MONITOR).
+ * Returns how many are known. */
+int tsdc_bench_modes(tsdc_session *s, double wait_s, int n, const char *const *bench_ids,
+                     int *modes);
 
 /* Delivers the bench's states and every request status for duration_s
  * (<= 0: until *stop becomes non-zero; stop may be NULL then only the

@@ -110,6 +110,7 @@ typedef struct tsc_profile_args {
   tsc_axis_args axis[3];    /* by TSK_AXIS_THETA, TSK_AXIS_X, TSK_AXIS_Y */
   double rate_hz;           /* TSC_DEFAULT_RATE_HZ unless --rate */
   double duration_s;        /* TSC_DEFAULT_DURATION_S unless --duration */
+  bool duration_given;      /* --duration was given (a record's length is the default) */
   double ramp_s;            /* 0 unless --ramp */
   const char *profile_name; /* the --profile given (static string), or NULL */
   unsigned n_specs;         /* --x, --y, --theta given */

@@ -1,0 +1,162 @@
+/* Running gnuplot: a script and a data file in a fresh temporary directory,
+ * gnuplot spawned on them (no shell), its status and output checked, the
+ * directory removed. */
+#include "plot_internal.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+const char *tsc_plot_file_name(int which) {
+  static const char *const names[TSC_PLOT_COUNT] = {"ground.png", "rho.png", "tau.png"};
+  return which >= 0 && which < TSC_PLOT_COUNT ? names[which] : NULL;
+}
+
+/* The temporary directory and its three files. */
+typedef struct tsc__plot_tmp {
+  char dir[4096], data[4200], script[4200], log[4200];
+} tsc__plot_tmp;
+
+static int tsc__plot_tmp_make(tsc__plot_tmp *t, char *err, size_t err_size) {
+  const char *base = getenv("TMPDIR");
+  (void)snprintf(t->dir, sizeof t->dir, "%s/trishake-plot-XXXXXX", base && *base ? base : "/tmp");
+  if (!mkdtemp(t->dir)) {
+    (void)snprintf(err, err_size, "plot: temporary directory %s: %s", t->dir, strerror(errno));
+    return -1;
+  }
+  (void)snprintf(t->data, sizeof t->data, "%s/data.csv", t->dir);
+  (void)snprintf(t->script, sizeof t->script, "%s/plot.gp", t->dir);
+  (void)snprintf(t->log, sizeof t->log, "%s/gnuplot.log", t->dir);
+  return 0;
+}
+
+static void tsc__plot_tmp_remove(const tsc__plot_tmp *t) {
+  /* Best effort: what is left in TMPDIR is harmless and named. */
+  (void)remove(t->data);
+  (void)remove(t->script);
+  (void)remove(t->log);
+  (void)rmdir(t->dir);
+}
+
+/* Writes one file with `fill`; -1 with err on any stream error. */
+static int tsc__plot_file(const char *path, int (*fill)(FILE *, const void *), const void *ctx,
+                          char *err, size_t err_size) {
+  FILE *f = fopen(path, "w");
+  int bad = !f || fill(f, ctx) != 0;
+  if (f && fclose(f) != 0) bad = 1;
+  if (bad) (void)snprintf(err, err_size, "plot: writing %s: %s", path, strerror(errno));
+  return bad ? -1 : 0;
+}
+
+typedef struct tsc__plot_job {
+  const tsk_sample *s;
+  size_t n;
+  const char *data_path, *out_dir, *title;
+  const tsk_limits *lim;
+  double peak_rho_m, peak_tau_N;
+} tsc__plot_job;
+
+static int tsc__plot_fill_data(FILE *f, const void *ctx) {
+  const tsc__plot_job *j = ctx;
+  return tsc__plot_write_data(f, j->s, j->n);
+}
+
+static int tsc__plot_fill_script(FILE *f, const void *ctx) {
+  const tsc__plot_job *j = ctx;
+  return tsc__plot_write_script(f, j->data_path, j->out_dir, j->title, j->lim, j->peak_rho_m,
+                                j->peak_tau_N);
+}
+
+/* The first line gnuplot printed, for the message. */
+static void tsc__plot_log_line(const char *log, char *line, size_t size) {
+  line[0] = '\0';
+  FILE *f = fopen(log, "r");
+  if (!f) return;
+  while (fgets(line, (int)size, f) && strspn(line, " \t\n") == strlen(line)) {
+  }
+  (void)fclose(f);
+  line[strcspn(line, "\n")] = '\0';
+}
+
+/* gnuplot SCRIPT, stdin from /dev/null, stdout and stderr into the log. */
+static int tsc__plot_spawn(const tsc__plot_tmp *t, char *err, size_t err_size) {
+  posix_spawn_file_actions_t fa;
+  if (posix_spawn_file_actions_init(&fa) != 0) {
+    (void)snprintf(err, err_size, "plot: out of memory");
+    return -1;
+  }
+  int rc = posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  if (!rc)
+    rc = posix_spawn_file_actions_addopen(&fa, 1, t->log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  if (!rc) rc = posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  char prog[] = "gnuplot";
+  char script[sizeof t->script];
+  (void)snprintf(script, sizeof script, "%s", t->script);
+  char *argv[] = {prog, script, NULL};
+  pid_t pid = 0;
+  if (!rc) rc = posix_spawnp(&pid, prog, &fa, NULL, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) {
+    (void)snprintf(err, err_size, "plot: cannot run gnuplot (%s; Debian: gnuplot-nox)",
+                   strerror(rc));
+    return -1;
+  }
+  int wst = 0;
+  pid_t w;
+  while ((w = waitpid(pid, &wst, 0)) < 0 && errno == EINTR) {
+  }
+  if (w != pid || !WIFEXITED(wst) || WEXITSTATUS(wst) != 0) {
+    char line[256];
+    tsc__plot_log_line(t->log, line, sizeof line);
+    (void)snprintf(err, err_size, "plot: gnuplot failed (%s): %s",
+                   w != pid ? "lost" : WIFEXITED(wst) ? "exit status" : "killed",
+                   line[0] ? line : "no output");
+    return -1;
+  }
+  return 0;
+}
+
+/* Each picture exists and starts with the PNG signature: gnuplot can exit
+ * 0 having drawn nothing (an unwritable output is only a warning). */
+static int tsc__plot_check_outputs(const char *dir, char *err, size_t err_size) {
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  for (int i = 0; i < TSC_PLOT_COUNT; i++) {
+    char path[4096];
+    (void)snprintf(path, sizeof path, "%s/%s", dir, tsc_plot_file_name(i));
+    unsigned char head[8] = {0};
+    FILE *f = fopen(path, "rb");
+    const size_t got = f ? fread(head, 1, sizeof head, f) : 0;
+    if (f) (void)fclose(f);
+    if (got != sizeof head || memcmp(head, sig, sizeof sig) != 0) {
+      (void)snprintf(err, err_size, "plot: gnuplot did not write a PNG at %s", path);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+int tsc_plot_record(const char *dir, const char *title, const tsk_sample *s, size_t n,
+                    const tsk_limits *lim, char *err, size_t err_size) {
+  if (n < 2) {
+    (void)snprintf(err, err_size, "plot: %zu samples, need at least 2", n);
+    return -1;
+  }
+  tsc__plot_tmp t;
+  if (tsc__plot_tmp_make(&t, err, err_size) != 0) return -1;
+  tsc__plot_job job = {
+      .s = s, .n = n, .data_path = t.data, .out_dir = dir, .title = title, .lim = lim};
+  tsc__plot_peaks(s, n, &job.peak_rho_m, &job.peak_tau_N);
+  int rc = tsc__plot_file(t.data, tsc__plot_fill_data, &job, err, err_size);
+  if (!rc) rc = tsc__plot_file(t.script, tsc__plot_fill_script, &job, err, err_size);
+  if (!rc) rc = tsc__plot_spawn(&t, err, err_size);
+  tsc__plot_tmp_remove(&t);
+  if (!rc) rc = tsc__plot_check_outputs(dir, err, err_size);
+  return rc;
+}

@@ -1,0 +1,224 @@
+/* trishake replay: earthquake records through the daemon, one after the
+ * other, each fitted to the bench; a report at the end. */
+#include <errno.h>
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "replay.h"
+
+static const char *const tsc__replay_cmd = "replay";
+
+enum { TSC__RP_MODE = TSC_DDS_OPT_FIRST_FREE, TSC__RP_TIMEOUT };
+
+static const char tsc__replay_help[] =
+    "usage: trishake replay [--mode predict|run] [--out DIR] [--domain N] [--bench ID]\n"
+    "                       [record options] [profile options] FILE_OR_DIR...\n"
+    "\n"
+    "Replays earthquake records through the trishake daemon serving --bench. Each\n"
+    "FILE is a PEER .AT2/.DT2 or CSV record; each DIR stands for its *.AT2 and *.csv\n"
+    "files in name order. For every record: read it, process an acceleration to a\n"
+    "displacement at rest, apply --lambda, fit its amplitude to the bench's robot and\n"
+    "limits as the daemon describes them (--scale auto), submit it (--mode predict,\n"
+    "the default, or run to drive the bench), check what comes back (complete, every\n"
+    "limit kept, at rest at both ends), and draw it. A record that fails is reported\n"
+    "and the campaign goes on. Progress on stderr when it is a terminal.\n"
+    "\n"
+    "The report, in DIR (default ./" TSC_REPLAY_DEFAULT_DIR "): report.csv and report.json, one\n"
+    "row or object per record (record, scale, bound_by, peak_rho_m, peak_rhodot_mps,\n"
+    "peak_tau_N, pass, reason, ...), and per record a directory NN-NAME with\n"
+    "results.csv (as `trishake predict --record FILE --scale <scale>` writes it),\n"
+    "ground.png, rho.png and tau.png.\n"
+    "\n"
+    "Record options:\n"
+    "  --record FILE     one more record (like a FILE argument)\n" TSC_RECORD_OPTIONS_HELP
+    "\n" TSC_PROFILE_HELP "  (--duration defaults to each record's length; a run without\n"
+    "  --ramp gets the daemon's default ramp, used by the fit too)\n"
+    "\n"
+    "Other options:\n"
+    "  --mode MODE       predict or run (default predict)\n" TSC_DDS_HELP
+    "  --timeout S       per record (default: 30 + its duration)\n"
+    "  -o, --out DIR     the report's directory (created; default ./" TSC_REPLAY_DEFAULT_DIR ")\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "Exit status: 0 every record passed, 1 error (the report could not be written),\n"
+    "2 bad input (no record given), 3 the report is complete but a record failed,\n"
+    "7 no daemon for the bench, or it went away during the campaign.\n";
+
+static int tsc__replay_mode(tsc_replay_opts *o, const char *arg) {
+  if (strcmp(arg, "predict") == 0)
+    o->mode = trishake_MODE_PREDICT;
+  else if (strcmp(arg, "run") == 0)
+    o->mode = trishake_MODE_RUN;
+  else {
+    tsc_cli_error(tsc__replay_cmd, "--mode: must be predict or run, got '%s'", arg);
+    return TSC_EXIT_USAGE;
+  }
+  return TSC_EXIT_OK;
+}
+
+/* A profile or record option (everything but --record itself). */
+static int tsc__replay_shared_opt(tsc_replay_opts *o, int c, const char *arg) {
+  char err[256];
+  const int st = tsc_record_is_opt(c) ? tsc_record_opt(&o->record, c, arg, err, sizeof err)
+                                      : tsc_profile_opt(&o->profile, c, arg, err, sizeof err);
+  if (st != TSC_EXIT_OK) tsc_cli_error(tsc__replay_cmd, "%s", err);
+  return st;
+}
+
+static int tsc__replay_parse(tsc_replay_opts *o, tsc_replay_inputs *in, int argc, char **argv) {
+  static const struct option longopts[] = {
+      TSC_PROFILE_LONG_OPTIONS,
+      TSC_RECORD_LONG_OPTIONS,
+      TSC_DDS_LONG_OPTIONS,
+      {"mode", required_argument, NULL, TSC__RP_MODE},
+      {"timeout", required_argument, NULL, TSC__RP_TIMEOUT},
+      {"out", required_argument, NULL, 'o'},
+      {"help", no_argument, NULL, 'h'},
+      {NULL, 0, NULL, 0},
+  };
+  opterr = 0;
+  int c, st = TSC_EXIT_OK;
+  while (st == TSC_EXIT_OK && (c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
+    const int t = tsc_dds_target_opt(&o->target, tsc__replay_cmd, c, optarg);
+    if (t != 0) {
+      st = t < 0 ? TSC_EXIT_USAGE : TSC_EXIT_OK;
+    } else if (c == 'h') {
+      o->help = 1;
+    } else if (c == 'o') {
+      o->out_dir = optarg;
+    } else if (c == TSC__RP_MODE) {
+      st = tsc__replay_mode(o, optarg);
+    } else if (c == TSC__RP_TIMEOUT) {
+      if (tsc_dds_parse_seconds(tsc__replay_cmd, "--timeout", optarg, 0.001, &o->timeout_s) < 0)
+        st = TSC_EXIT_USAGE;
+    } else if (c == TSC_OPT_RECORD) {
+      st = tsc_replay_inputs_add(in, optarg) == 0 ? TSC_EXIT_OK : TSC_EXIT_ERROR;
+    } else if (c == '?' || c == ':') {
+      st = tsc_cli_bad_option(tsc__replay_cmd, c, argv);
+    } else {
+      st = tsc__replay_shared_opt(o, c, optarg);
+    }
+  }
+  for (int i = optind; st == TSC_EXIT_OK && i < argc; i++)
+    if (tsc_replay_inputs_add(in, argv[i]) != 0) st = TSC_EXIT_ERROR;
+  if (st == TSC_EXIT_ERROR) tsc_cli_error(tsc__replay_cmd, "out of memory");
+  if (st == TSC_EXIT_OK && !o->help && in->n == 0) {
+    tsc_cli_error(tsc__replay_cmd, "no records: give FILE_OR_DIR... (directories: *.AT2, *.csv)");
+    st = TSC_EXIT_USAGE;
+  }
+  return st;
+}
+
+/* Connects and learns the bench: robot, limits, default ramp. */
+static int tsc__replay_connect(tsc_replay_ctx *ctx, tsdc_session *s) {
+  int st = tsc_dds_open(tsc__replay_cmd, &ctx->opts->target, TSDC_USE_SUBMIT, s);
+  if (st != TSC_EXIT_OK) return st;
+  char err[512] = "";
+  /* Discovery takes milliseconds; a daemon absent for 10 s (or --timeout)
+   * is not coming. */
+  const double t = ctx->opts->timeout_s;
+  const tsdc_outcome oc = tsdc_wait_server(s, t >= 0 && t < 10.0 ? t : 10.0, NULL, err, sizeof err);
+  if (oc == TSDC_OK && tsc_replay_server_info(s, &ctx->server, err, sizeof err) != 0)
+    st = TSC_EXIT_TIMEOUT;
+  else if (oc != TSDC_OK)
+    st = tsc_dds_exit(oc);
+  tsk_diag diag = {{0}};
+  if (st == TSC_EXIT_OK && tsk_model_init(&ctx->model, &ctx->server.robot, &diag) != TSK_OK) {
+    (void)snprintf(err, sizeof err, "the daemon's robot: %s", diag.msg);
+    st = TSC_EXIT_ERROR;
+  }
+  if (st != TSC_EXIT_OK) {
+    tsc_cli_error(tsc__replay_cmd, "%s", err);
+    tsdc_session_close(s);
+  }
+  ctx->session = s;
+  return st;
+}
+
+/* One line per record and a total on stderr; the exit status. */
+static int tsc__replay_summary(const tsc_replay_result *res, size_t n, const char *dir) {
+  size_t passed = 0;
+  for (size_t i = 0; i < n; i++) {
+    const tsc_replay_result *r = &res[i];
+    passed += r->pass;
+    if (r->pass)
+      (void)fprintf(stderr, "  pass  %s: scale %.6g (bound by %s)\n", r->record, r->scale,
+                    r->bound_by);
+    else
+      (void)fprintf(stderr, "  FAIL  %s: %s\n", r->record, r->reason);
+  }
+  (void)fprintf(stderr, "trishake replay: %zu of %zu records passed; report in %s/\n", passed, n,
+                dir);
+  return passed == n ? TSC_EXIT_OK : TSC_EXIT_LIMIT;
+}
+
+/* The records one after the other; the daemon's loss ends it. */
+static int tsc__replay_all(tsc_replay_ctx *ctx, const tsc_replay_inputs *in,
+                           tsc_replay_result *res) {
+  int st = TSC_EXIT_OK;
+  for (size_t i = 0; i < in->n; i++) {
+    ctx->index = i;
+    if (st != TSC_EXIT_OK) {
+      memset(&res[i], 0, sizeof res[i]);
+      res[i].bound_by = "";
+      res[i].mode = ctx->opts->mode == trishake_MODE_RUN ? "run" : "predict";
+      (void)snprintf(res[i].record, sizeof res[i].record, "%s", in->paths[i]);
+      (void)snprintf(res[i].reason, sizeof res[i].reason, "not replayed: the daemon went away");
+      continue;
+    }
+    if (tsc_replay_record(ctx, in->paths[i], &res[i]) < 0) st = TSC_EXIT_TIMEOUT;
+  }
+  tsc_replay_progress_done(ctx);
+  return st;
+}
+
+static int tsc__replay_campaign(tsc_replay_opts *o, const tsc_replay_inputs *in) {
+  if (mkdir(o->out_dir, 0777) != 0 && errno != EEXIST) {
+    tsc_cli_error(tsc__replay_cmd, "%s: %s", o->out_dir, strerror(errno));
+    return TSC_EXIT_ERROR;
+  }
+  tsc_replay_ctx ctx = {.opts = o, .progress = isatty(STDERR_FILENO) != 0,
+                        .count = in->n, .shown_permille = -1};
+  tsdc_session s;
+  int st = tsc__replay_connect(&ctx, &s);
+  if (st != TSC_EXIT_OK) return st;
+  tsc_replay_result *res = calloc(in->n, sizeof *res);
+  if (!res) {
+    tsdc_session_close(&s);
+    tsc_cli_error(tsc__replay_cmd, "out of memory");
+    return TSC_EXIT_ERROR;
+  }
+  st = tsc__replay_all(&ctx, in, res);
+  tsdc_session_close(&s);
+  char err[512];
+  if (tsc_replay_report_write(o->out_dir, res, in->n, err, sizeof err) != 0) {
+    tsc_cli_error(tsc__replay_cmd, "%s", err);
+    st = TSC_EXIT_ERROR;
+  } else {
+    const int sum = tsc__replay_summary(res, in->n, o->out_dir);
+    if (st == TSC_EXIT_OK) st = sum;
+  }
+  free(res);
+  return st;
+}
+
+int tsc_cmd_replay(int argc, char **argv) {
+  tsc_replay_opts o = {.mode = trishake_MODE_PREDICT, .out_dir = TSC_REPLAY_DEFAULT_DIR,
+                       .timeout_s = -1};
+  tsc_profile_args_init(&o.profile);
+  tsc_record_args_init(&o.record);
+  tsc_dds_target_init(&o.target);
+  tsc_replay_inputs in = {0};
+  int st = tsc__replay_parse(&o, &in, argc, argv);
+  if (st == TSC_EXIT_OK && o.help)
+    st = fputs(tsc__replay_help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
+  else if (st == TSC_EXIT_OK)
+    st = tsc__replay_campaign(&o, &in);
+  tsc_replay_inputs_free(&in);
+  tsc_profile_args_free(&o.profile);
+  return st;
+}

@@ -1,0 +1,123 @@
+/*
+ * trishake replay: a campaign of earthquake records through the daemon.
+ * For each record: load and process it, fit it to the bench's robot (from
+ * the daemon's ServerInfo), submit it (replay_submit.c, the one DDS step),
+ * check what comes back, draw it, and go on; a failed record is reported,
+ * never fatal. At the end report.csv and report.json in the output
+ * directory (replay_report.c).
+ */
+#ifndef TSC_REPLAY_H
+#define TSC_REPLAY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "dds_cli.h"
+#include "trishake/client_record.h"
+
+#define TSC_REPLAY_DEFAULT_DIR "replay-report"
+
+/* The command line. */
+typedef struct tsc_replay_opts {
+  tsc_profile_args profile; /* harmonics added to every record, rate, duration, ramp */
+  tsc_record_args record;   /* processing and scaling; --record adds an input */
+  tsc_dds_target target;
+  trishake_Mode mode;
+  const char *out_dir;
+  double timeout_s; /* per record; < 0: 30 s + its duration */
+  int help;
+} tsc_replay_opts;
+
+/* What the daemon says about the bench (its ServerInfo). */
+typedef struct tsc_replay_server {
+  tsk_robot robot; /* RobotDescription with its limits */
+  double default_ramp_s;
+  uint32_t max_record_samples; /* 0: the daemon plays no records */
+} tsc_replay_server;
+
+/* One record's outcome: a row of the report. */
+typedef struct tsc_replay_result {
+  char record[1024];    /* the path as found */
+  char name[96];        /* the record's own name (AT2 line 2, file name) */
+  char subdir[160];     /* its directory under the output directory */
+  char request_id[TSDC_ID_MAX];
+  const char *mode;     /* "predict" or "run" */
+  double scale;         /* 0 until scaled */
+  const char *bound_by; /* tsr_bound_name, "given" for --scale K, "" before a fit */
+  int bound_actuator;   /* 1..3, 0 when not an actuator's limit */
+  double bound_ratio;   /* peak / limit of the bound at the scale */
+  double duration_s, rate_hz, ramp_s;
+  uint64_t samples; /* received */
+  bool have_csv, have_plots; /* results.csv and the PNGs were written */
+  bool have_peaks;
+  double peak_rho_m[3], peak_rhodot_mps[3], peak_tau_N[3];
+  bool pass;
+  char reason[512]; /* "" when passed */
+} tsc_replay_result;
+
+/* What every record of a campaign shares. */
+typedef struct tsc_replay_ctx {
+  const tsc_replay_opts *opts;
+  tsdc_session *session;
+  tsc_replay_server server;
+  tsk_model model; /* of server.robot: the fit's robot is the bench's */
+  bool progress;   /* stderr is a terminal */
+  size_t index, count; /* record index (0-based) and total, for progress */
+  int shown_permille;  /* what the bar shows, to redraw only on a change */
+} tsc_replay_ctx;
+
+/* ------------------------------------------------------------- inputs */
+
+typedef struct tsc_replay_inputs {
+  char **paths; /* owned */
+  size_t n, cap;
+} tsc_replay_inputs;
+
+/* Adds `arg`: a file as it is, a directory as its *.AT2 and *.csv entries
+ * (case-insensitive), sorted by name. A path that cannot be listed or
+ * opened is still added, so that it fails as a record. Returns 0, or -1
+ * when out of memory. */
+int tsc_replay_inputs_add(tsc_replay_inputs *in, const char *arg);
+void tsc_replay_inputs_free(tsc_replay_inputs *in);
+
+/* ------------------------------------------------------------- records */
+
+/* Replays record `path` (the ctx->index'th) into `res`; never stops the
+ * campaign. Returns 0, or -1 on an error that should end it (the daemon is
+ * gone: res says so). */
+int tsc_replay_record(tsc_replay_ctx *ctx, const char *path, tsc_replay_result *res);
+
+/* ------------------------------------------------------------- DDS */
+
+/* Reads the bench's ServerInfo (the session has seen it: tsdc_wait_server).
+ * Returns 0, or -1 with err. */
+int tsc_replay_server_info(tsdc_session *s, tsc_replay_server *out, char *err, size_t err_size);
+
+/* The one submission step: sends `profile` (harmonics, duration, ramp; its
+ * source is not sent) with the samples of `disp` as ProfileRequest.record,
+ * in `mode`, and collects the results through `cb`. */
+tsdc_outcome tsc_replay_submit(tsdc_session *s, const tsc_replay_server *server,
+                               trishake_Mode mode, const tsc_profile_view *v,
+                               const tsr_record *disp, double timeout_s,
+                               const tsdc_callbacks *cb, tsdc_submit_result *res, char *err,
+                               size_t err_size);
+
+/* True when the session's status reader has lost every daemon. */
+bool tsc_replay_daemon_gone(tsdc_session *s);
+
+/* ------------------------------------------------------------- progress */
+
+/* "\r[#####-----] 2/5 I-ELC180.AT2 41%" on stderr when ctx->progress. */
+void tsc_replay_progress(tsc_replay_ctx *ctx, const char *name, double record_fraction);
+/* Ends the bar's line. */
+void tsc_replay_progress_done(tsc_replay_ctx *ctx);
+
+/* ------------------------------------------------------------- report */
+
+/* Writes DIR/report.csv and DIR/report.json (jansson). Returns 0, or -1
+ * with err. */
+int tsc_replay_report_write(const char *dir, const tsc_replay_result *res, size_t n, char *err,
+                            size_t err_size);
+
+#endif

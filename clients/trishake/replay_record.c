@@ -1,0 +1,237 @@
+/* One record of a campaign: load, fit to the bench, submit, check, draw. */
+#include "replay.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "trishake/plot.h"
+
+/* A record "at rest" at an end: what the processing's rest taper leaves
+ * one control period away from the end (microns, mm/s), far below anything
+ * the bench would feel. */
+#define TSC__REST_RHO_M 1e-6
+#define TSC__REST_RHODOT_MPS 1e-3
+
+__attribute__((format(printf, 2, 3))) static void tsc__fail(tsc_replay_result *r,
+                                                            const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  (void)vsnprintf(r->reason, sizeof r->reason, fmt, ap);
+  va_end(ap);
+  r->pass = false;
+}
+
+/* "03-I-ELC180": index and the file's stem, made safe as a name. */
+static void tsc__subdir_name(size_t index, const char *path, char *buf, size_t size) {
+  const char *base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  char stem[96];
+  (void)snprintf(stem, sizeof stem, "%s", *base ? base : "record");
+  char *dot = strrchr(stem, '.');
+  if (dot && dot != stem) *dot = '\0';
+  for (char *c = stem; *c; c++)
+    if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-", *c)) *c = '_';
+  (void)snprintf(buf, size, "%02zu-%s", index + 1, stem);
+}
+
+/* The rows as they arrive: kept for the checks and the plots, and written
+ * to the results CSV. */
+typedef struct tsc__rows {
+  tsk_sample *s;
+  size_t n, cap;
+  tsc_output *out;
+  bool io_error, no_memory;
+  tsc_replay_ctx *ctx;
+  const char *name;
+  uint64_t total;
+} tsc__rows;
+
+static int tsc__on_rows(void *vctx, const tsk_sample *s, size_t n) {
+  tsc__rows *k = vctx;
+  if (k->n + n > k->cap) {
+    size_t cap = k->cap ? k->cap : 4096;
+    while (cap < k->n + n) cap *= 2;
+    tsk_sample *bigger = realloc(k->s, cap * sizeof *bigger);
+    if (!bigger) {
+      k->no_memory = true;
+      return -1;
+    }
+    k->s = bigger;
+    k->cap = cap;
+  }
+  memcpy(k->s + k->n, s, n * sizeof *s);
+  if ((k->n == 0 && tsc_csv_write_header(k->out->f) != 0) ||
+      tsc_csv_write_samples(k->out->f, s, n) != 0) {
+    k->io_error = true;
+    return -1;
+  }
+  k->n += n;
+  if (k->total) tsc_replay_progress(k->ctx, k->name, (double)k->n / (double)k->total);
+  return 0;
+}
+
+static void tsc__on_status(void *vctx, const trishake_RequestStatus *st) {
+  tsc__rows *k = vctx;
+  k->total = st->samples_total;
+}
+
+/* Whether sample s is at rest (within the tolerances above). */
+static bool tsc__at_rest(const tsk_sample *s) {
+  for (int j = 0; j < 3; j++)
+    if (fabs(s->rho_m[j]) > TSC__REST_RHO_M || fabs(s->rhodot_mps[j]) > TSC__REST_RHODOT_MPS)
+      return false;
+  return true;
+}
+
+/* The checks on what came back; fills the peaks. */
+static void tsc__check_rows(const tsc_replay_ctx *ctx, const tsc_profile_view *v,
+                            const tsc__rows *k, tsc_replay_result *r) {
+  tsk_summary sum;
+  tsk_summary_init(&sum);
+  for (size_t i = 0; i < k->n; i++) tsk_summary_add(&sum, &ctx->server.robot.limits, &k->s[i]);
+  r->have_peaks = k->n > 0;
+  memcpy(r->peak_rho_m, sum.peak_rho_m, sizeof r->peak_rho_m);
+  memcpy(r->peak_rhodot_mps, sum.peak_rhodot_mps, sizeof r->peak_rhodot_mps);
+  memcpy(r->peak_tau_N, sum.peak_tau_N, sizeof r->peak_tau_N);
+  bool harmonic = false;
+  for (int a = 0; a < 3; a++) harmonic |= v->profile.axis[a].n_harm > 0;
+  if (k->n != v->n_samples) {
+    tsc__fail(r, "%zu samples received, %llu expected", k->n, (unsigned long long)v->n_samples);
+  } else if (sum.n_violated > 0) {
+    char what[256];
+    (void)tsk_violation_describe(&sum, sum.first_q, sum.first_j, what, sizeof what);
+    tsc__fail(r, "limit broken: %s", what);
+  } else if ((!harmonic || v->profile.ramp_s > 0) &&
+             (!tsc__at_rest(&k->s[0]) || !tsc__at_rest(&k->s[k->n - 1]))) {
+    tsc__fail(r, "does not start and end at rest");
+  }
+}
+
+/* Submits, collects into k, checks; *complete when every row arrived.
+ * Returns -1 when the daemon has gone (the campaign ends), else 0. */
+static int tsc__submit_and_check(tsc_replay_ctx *ctx, const tsc_profile_view *v,
+                                 const tsc_record_motion *m, tsc_replay_result *r, tsc__rows *k,
+                                 bool *complete) {
+  const tsc_replay_opts *o = ctx->opts;
+  const double timeout = o->timeout_s >= 0 ? o->timeout_s : 30.0 + v->profile.duration_s;
+  tsdc_callbacks cb = {.rows = tsc__on_rows, .status = tsc__on_status, .ctx = k};
+  tsdc_submit_result sub;
+  char err[512] = "";
+  const tsdc_outcome oc = tsc_replay_submit(ctx->session, &ctx->server, o->mode, v, m->disp,
+                                            timeout, &cb, &sub, err, sizeof err);
+  (void)snprintf(r->request_id, sizeof r->request_id, "%s", sub.request_id);
+  r->samples = k->n;
+  *complete = oc == TSDC_OK && sub.complete && k->n == v->n_samples;
+  if (oc == TSDC_OK && sub.complete) {
+    tsc__check_rows(ctx, v, k, r);
+  } else if (k->io_error || k->no_memory) {
+    tsc__fail(r, "%s", k->io_error ? "writing the results CSV failed" : "out of memory");
+  } else if (oc == TSDC_REJECTED || oc == TSDC_ABORTED) {
+    tsc__fail(r, "%s: %s", oc == TSDC_REJECTED ? "rejected" : "aborted",
+              sub.message[0] ? sub.message : err);
+  } else {
+    tsc__fail(r, "%s", err[0] ? err : "incomplete answer");
+  }
+  /* The daemon gone ends the campaign: the next records would only wait. */
+  return oc == TSDC_TIMEOUT && tsc_replay_daemon_gone(ctx->session) ? -1 : 0;
+}
+
+/* Output directory of the record; -1 with r->reason. */
+static int tsc__make_subdir(const tsc_replay_ctx *ctx, tsc_replay_result *r, char *dir,
+                            size_t size) {
+  if (snprintf(dir, size, "%s/%s", ctx->opts->out_dir, r->subdir) >= (int)size) {
+    tsc__fail(r, "output path too long");
+    return -1;
+  }
+  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+    tsc__fail(r, "%s: %s", dir, strerror(errno));
+    return -1;
+  }
+  return 0;
+}
+
+/* Scale and bound into the report. */
+static void tsc__note_scale(const tsc_record_motion *m, tsc_replay_result *r) {
+  r->scale = m->scale;
+  r->bound_by = m->fitted ? tsr_bound_name(m->fit.bound) : "given";
+  r->bound_actuator = m->fitted && m->fit.actuator >= 0 ? m->fit.actuator + 1 : 0;
+  r->bound_ratio = m->fitted ? m->fit.ratio : 0.0;
+}
+
+/* Everything after the motion is bound: results CSV, submission, plots. */
+static int tsc__play(tsc_replay_ctx *ctx, const char *dir, const tsc_profile_view *v,
+                     const tsc_record_motion *m, tsc_replay_result *r) {
+  char path[4200], err[512];
+  (void)snprintf(path, sizeof path, "%s/results.csv", dir);
+  tsc_output out;
+  if (tsc_output_open(&out, path, err, sizeof err) != TSC_EXIT_OK) {
+    tsc__fail(r, "%s", err);
+    return 0;
+  }
+  tsc__rows k = {.out = &out, .ctx = ctx, .name = r->record};
+  r->pass = true;
+  bool complete = false;
+  const int rc = tsc__submit_and_check(ctx, v, m, r, &k, &complete);
+  /* Complete results are kept even when a check failed: the CSV and the
+   * pictures show what went wrong. */
+  if (!complete) {
+    tsc_output_discard(&out);
+  } else if (tsc_output_commit(&out, err, sizeof err) != TSC_EXIT_OK) {
+    tsc__fail(r, "%s", err);
+  } else {
+    r->have_csv = true;
+    const char *title = r->name[0] ? r->name : r->record;
+    r->have_plots =
+        tsc_plot_record(dir, title, k.s, k.n, &ctx->server.robot.limits, err, sizeof err) == 0;
+    if (!r->have_plots && r->pass) tsc__fail(r, "%s", err);
+  }
+  free(k.s);
+  return rc;
+}
+
+int tsc_replay_record(tsc_replay_ctx *ctx, const char *path, tsc_replay_result *r) {
+  const tsc_replay_opts *o = ctx->opts;
+  memset(r, 0, sizeof *r);
+  r->bound_by = "";
+  r->mode = o->mode == trishake_MODE_RUN ? "run" : "predict";
+  (void)snprintf(r->record, sizeof r->record, "%s", path);
+  tsc__subdir_name(ctx->index, path, r->subdir, sizeof r->subdir);
+  r->rate_hz = o->profile.rate_hz;
+  tsc_replay_progress(ctx, path, 0.0);
+  char dir[4096], err[512];
+  if (tsc__make_subdir(ctx, r, dir, sizeof dir) != 0) return 0;
+
+  tsr_record *disp = NULL;
+  if (tsc_record_load(&o->record, path, &disp, err, sizeof err) != TSC_EXIT_OK) {
+    tsc__fail(r, "%s", err);
+    return 0;
+  }
+  (void)snprintf(r->name, sizeof r->name, "%s", disp->name);
+  tsc_profile_view v;
+  if (tsc_record_view(&o->profile, disp, &v, err, sizeof err) != TSC_EXIT_OK) {
+    tsr_record_free(disp);
+    tsc__fail(r, "%s", err);
+    return 0;
+  }
+  /* A run gets the daemon's default ramp when it has none: fit with it
+   * and send it, so that what is fitted is what is played. */
+  if (o->mode == trishake_MODE_RUN && v.profile.ramp_s == 0)
+    v.profile.ramp_s = fmin(ctx->server.default_ramp_s, v.profile.duration_s / 2);
+  r->duration_s = v.profile.duration_s;
+  r->ramp_s = v.profile.ramp_s;
+  tsc_record_motion m;
+  if (tsc_record_motion_bind(&m, &o->record, disp, &ctx->model, &v, err, sizeof err) !=
+      TSC_EXIT_OK) {
+    tsc__fail(r, "no fit: %s", err);
+    return 0;
+  }
+  tsc__note_scale(&m, r);
+  const int rc = tsc__play(ctx, dir, &v, &m, r);
+  tsc_record_motion_free(&m);
+  return rc;
+}

@@ -1,0 +1,39 @@
+# records-cli: the record commands end to end (trishake synth, predict
+# --record: the real binary through ../cli/cli_run), the client library's
+# record options and plots, and (with DDS) a replay campaign through a
+# daemon. The shared El Centro record is read in place from ../shared/data.
+set(RCLI_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+
+add_library(rcli_support STATIC rcli_support.c)
+target_include_directories(rcli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/cli)
+target_compile_definitions(rcli_support PUBLIC RCLI_SHARED_DATA="${RCLI_SHARED_DATA}")
+target_link_libraries(rcli_support PUBLIC cli_test_run trishake_client m)
+
+foreach(t synth_repeat synth_readback predict_record_elcentro predict_record_synth
+    predict_record_scale predict_record_errors)
+  tsk_add_unit_test(rcli_${t} test_${t}.c rcli_support trishake_records)
+  add_dependencies(rcli_${t} trishake)
+endforeach()
+
+foreach(t record_args plot)
+  tsk_add_unit_test(rcli_${t} test_${t}.c trishake_client_records m)
+  target_include_directories(rcli_${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+endforeach()
+
+# ---- replay through a daemon (the harness of tests/dds) ----------------
+if(TRISHAKE_DDS)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+  # replay_check: reads report.json with jansson and checks it.
+  add_executable(replay_check replay_check.c)
+  target_link_libraries(replay_check PRIVATE PkgConfig::JANSSON)
+  set_target_properties(replay_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  find_program(TRISHAKE_SH sh REQUIRED)
+  foreach(t replay_campaign replay_failures)
+    add_test(NAME rcli_${t} COMMAND ${TRISHAKE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
+    set_tests_properties(rcli_${t} PROPERTIES
+      TIMEOUT 300
+      ENVIRONMENT "TRISHAKE_BIN=${CMAKE_BINARY_DIR}/bin;TRISHAKE_TESTBIN=${CMAKE_BINARY_DIR}/tests;TRISHAKE_CYCLONE_XML=${TRISHAKE_CYCLONE_LOOPBACK};RCLI_SHARED_DATA=${RCLI_SHARED_DATA};RCLI_DDS_HARNESS=${PROJECT_SOURCE_DIR}/tests/dds/harness.sh"
+      RESOURCE_LOCK trishake_dds)
+  endforeach()
+endif()
