@@ -12,7 +12,7 @@ foreach(t csv_identity rejections concurrent queue_abort stalled_monitor sigterm
     set_tests_properties(dds_${t} PROPERTIES
       TIMEOUT 180
       ENVIRONMENT "TRISHAKE_BIN=${CMAKE_BINARY_DIR}/bin;TRISHAKE_TESTBIN=${CMAKE_BINARY_DIR}/tests;TRISHAKE_CYCLONE_XML=${TRISHAKE_CYCLONE_LOOPBACK}"
-      # Timing-sensitive (pacing, stalled readers): not alongside each other.
-      RESOURCE_LOCK trishake_dds)
+      # Timing-sensitive (pacing, stalled readers): alone on the machine.
+      RUN_SERIAL TRUE)
   endif()
 endforeach()

@@ -5,7 +5,11 @@
 # prediction completes, and a monitor joining late still gets the server
 # description.
 . "$(dirname "$0")/harness.sh"
-start_daemon 66
+# A lead of 250 ms: what this test guards against, a stalled reader blocking
+# the run's writer, costs ~10 s (the lease), so the check stays sharp, while
+# a sanitizer build on two busy cores does not fail it on a scheduling hiccup.
+LEAD_US=250000
+start_daemon 66 --lead-time 0.25
 
 # pacing_of ID: "p99 max" (us) from the daemon's pacing line of run ID.
 pacing_of() {
@@ -50,9 +54,9 @@ cmp "$WORK/run.csv" "$WORK/run.predict.csv" || fail "run: CSV differs from predi
 awk -v a="$t0" -v b="$t1" 'BEGIN { exit !(b - a < 3 + 1.5) }' || fail "run took $t0 .. $t1"
 set -- $(pacing_of live-run); P99=$1; MAX=$2
 # On time: every block published before its first sample is due, i.e. no
-# later than the lead time (50 ms) after its publication slot. (The p99 is
-# printed beside the baseline's; with sanitizers it grows from CPU load.)
-awk -v m="$MAX" 'BEGIN { exit !(m < 50000) }' ||
+# later than the lead time after its publication slot. (The p99 is printed
+# beside the baseline's; with sanitizers it grows from CPU load.)
+awk -v m="$MAX" -v lead="$LEAD_US" 'BEGIN { exit !(m < lead) }' ||
   fail "run blocks late with stalled readers: p99 $P99 us max $MAX us (baseline p99 $BASE_P99 us)"
 echo "ok run on schedule with stalled readers: p99 $P99 us, max $MAX us (baseline p99 $BASE_P99 us, max $BASE_MAX us)"
 
