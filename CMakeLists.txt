@@ -15,6 +15,7 @@ endif()
 option(TRISHAKE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(TRISHAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRISHAKE_DDS "Build the DDS daemon and clients (needs Cyclone DDS)" ON)
+option(TRISHAKE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; see tests/fuzz/README.md)" OFF)
 
 set(TRISHAKE_WARNINGS -Wall -Wextra -Wshadow -Wformat=2 -Wvla)
 if(TRISHAKE_WERROR)

@@ -12,7 +12,7 @@ function(tsk_add_unit_test name source)
   set_tests_properties(${name} PROPERTIES TIMEOUT 120)
 endfunction()
 
-set(areas model io cli records records-cli)
+set(areas model io cli records records-cli fuzz)
 if(TRISHAKE_DDS)
   list(APPEND areas dds fastdds)
 endif()

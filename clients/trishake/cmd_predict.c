@@ -121,7 +121,8 @@ static int tsc__predict_run(const tsk_model *model, const tsc_profile_view *v, t
       char note[128];
       tsc__output_note(out, done, note, sizeof note);
       tsc_cli_error(tsc__predict_cmd, "%s: %s; %s", tsk_strerror(rc), diag.msg, note);
-      st = ws ? TSC_EXIT_WORKSPACE : TSC_EXIT_ERROR;
+      st = ws ? TSC_EXIT_WORKSPACE
+              : (rc == TSK_ERANGE || rc == TSK_EINVAL) ? TSC_EXIT_USAGE : TSC_EXIT_ERROR;
       break;
     }
     /* The header waits for the first good chunk, so that a motion out of

@@ -33,6 +33,11 @@ static void tsio__put(tsio__out *o, const char *fmt, ...) {
 /* The shortest %.Ng (N = 1..17) that strtod reads back as v: 17 significant
  * digits always round-trip a double. */
 static void tsio__shortest(double v, char out[32]) {
+  /* "-0" is a JSON integer, which reads back as +0: write a real. */
+  if (v == 0.0 && signbit(v)) {
+    (void)snprintf(out, 32, "-0.0");
+    return;
+  }
   for (int prec = 1; prec <= 17; prec++) {
     (void)snprintf(out, 32, "%.*g", prec, v);
     if (strtod(out, NULL) == v) return;

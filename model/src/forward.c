@@ -98,6 +98,10 @@ int tsk_forward_dynamics_step(const tsk_model *m, tsk_state *s, const double tau
   for (int k = 0; k < 3; k++)
     if (!isfinite(tau0_N[k]) || !isfinite(tau_mid_N[k]) || !isfinite(tau1_N[k]))
       return tsk_diag_fail(diag, TSK_EINVAL, "tau%d: not finite", k + 1);
+  for (int k = 0; k < 3; k++)
+    if (!isfinite(s->p[k]) || !isfinite(s->pdot[k]))
+      return tsk_diag_fail(diag, TSK_EINVAL, "state: not finite (p %g %g %g, pdot %g %g %g)",
+                           s->p[0], s->p[1], s->p[2], s->pdot[0], s->pdot[1], s->pdot[2]);
   /* classical RK4 on y = [p, pdot] */
   double k1p[3], k1v[3], k2p[3], k2v[3], k3p[3], k3v[3], k4p[3], k4v[3], p[3], v[3];
   int err = tsk__fd_deriv(m, s->p, s->pdot, tau0_N, k1p, k1v, diag);
@@ -117,9 +121,19 @@ int tsk_forward_dynamics_step(const tsk_model *m, tsk_state *s, const double tau
   }
   if (!err) err = tsk__fd_deriv(m, p, v, tau1_N, k4p, k4v, diag);
   if (err) return err;
+  /* Finite forces and steps can still overflow (tau near DBL_MAX): the
+   * state is only replaced by a finite one. */
+  tsk_state next;
   for (int i = 0; i < 3; i++) {
-    s->p[i] += dt_s / 6.0 * (k1p[i] + 2.0 * k2p[i] + 2.0 * k3p[i] + k4p[i]);
-    s->pdot[i] += dt_s / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
+    next.p[i] = s->p[i] + dt_s / 6.0 * (k1p[i] + 2.0 * k2p[i] + 2.0 * k3p[i] + k4p[i]);
+    next.pdot[i] = s->pdot[i] + dt_s / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
   }
+  for (int i = 0; i < 3; i++)
+    if (!isfinite(next.p[i]) || !isfinite(next.pdot[i]))
+      return tsk_diag_fail(diag, TSK_ERANGE,
+                           "forward dynamics: the step overflows (pdot %g %g %g): forces or dt "
+                           "too large",
+                           next.pdot[0], next.pdot[1], next.pdot[2]);
+  *s = next;
   return TSK_OK;
 }

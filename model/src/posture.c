@@ -59,6 +59,11 @@ int tsk_posture_solve(const tsk_model *m, const double p[3], tsk_posture *out, t
     out->a_m[j][0] = mj[0] - l * f[0];
     out->a_m[j][1] = mj[1] - l * f[1];
     out->rho_m[j] = tsk__dot2(e, out->a_m[j]) - m->a_ref_along[j];
+    if (!isfinite(out->rho_m[j]))
+      return tsk_diag_fail(diag, TSK_EWORKSPACE,
+                           "limb %d: slider position overflows (pose theta %.6g rad, x %.6g m, "
+                           "y %.6g m)",
+                           j + 1, p[0], p[1], p[2]);
     /* Row j of H: the wrench of a unit force along A_jM_j, acting at M_j. */
     out->H[j][0] = tsk__cross2(rv, f);
     out->H[j][1] = f[0];
@@ -70,6 +75,13 @@ int tsk_posture_solve(const tsk_model *m, const double p[3], tsk_posture *out, t
                      "parallel singularity: H is singular (pose theta %.6g rad, x %.6g m, y %.6g m)",
                      p[0], p[1], p[2]);
   out->cond_h = tsk__frobenius_cond(out->H, out->Hinv, m->r_m);
+  /* det can be tiny and nonzero (a denormal platform, a pose a hair from a
+   * singularity): then H^-1 overflows, and cond_h with it. */
+  if (!isfinite(out->cond_h))
+    return tsk_diag_fail(diag, TSK_ESINGULAR,
+                         "parallel singularity: H^-1 overflows (pose theta %.6g rad, x %.6g m, "
+                         "y %.6g m)",
+                         p[0], p[1], p[2]);
   return TSK_OK;
 }
 

@@ -1,16 +1,33 @@
 /* Inverse kinematics and dynamics of trajectory points: the per-sample path. */
 #include "internal.h"
 
+#include <math.h>
+
 int tsk_inverse_dynamics(const tsk_model *m, const tsk_traj_point *tp, tsk_sample *out,
                          tsk_diag *diag) {
   tsk_posture pos;
   int err = tsk_posture_solve(m, tp->p, &pos, diag);
   if (err) return err;
+  for (int k = 0; k < 3; k++)
+    if (!isfinite(tp->pdot[k]) || !isfinite(tp->pddot[k]))
+      return tsk_diag_fail(diag, TSK_EINVAL,
+                           "twist or twist rate not finite (pdot %g %g %g, pddot %g %g %g)",
+                           tp->pdot[0], tp->pdot[1], tp->pdot[2], tp->pddot[0], tp->pddot[1],
+                           tp->pddot[2]);
   tsk_rates rt;
   tsk_accels acc;
   tsk_rates_solve(m, &pos, tp->pdot, &rt);
   tsk_accels_solve(m, &pos, &rt, tp->pddot, &acc);
   tsk_actuator_forces(m, &pos, &rt, &acc, out->tau_N);
+  /* Finite inputs can still overflow (a harmonic of huge amplitude or
+   * frequency: amp (2 pi f)^2 is inf, and inf * sin(0) is NaN): never report
+   * such a sample as computed. */
+  for (int j = 0; j < 3; j++)
+    if (!isfinite(rt.u[j]) || !isfinite(acc.udot[j]) || !isfinite(out->tau_N[j]))
+      return tsk_diag_fail(diag, TSK_ERANGE,
+                           "actuator %d: rate, acceleration or force not finite (rhodot %g m/s, "
+                           "rhoddot %g m/s^2, tau %g N): the motion is too fast for the model",
+                           j + 1, rt.u[j], acc.udot[j], out->tau_N[j]);
   for (int j = 0; j < 3; j++) {
     out->p[j] = tp->p[j];
     out->rho_m[j] = pos.rho_m[j];

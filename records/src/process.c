@@ -72,6 +72,12 @@ int tsr_process(const tsr_record *acc, const tsr_process_opts *opts, tsr_record 
                                          nfft, d->chan[a]);
     if (err) tsk_diag_fail(diag, err, "process: GSL FFT of %zu points failed", nfft);
     tsr__rest_taper(d->chan[a], n, tsr__taper_samples(o.rest_taper_s, acc->dt_s, n));
+    for (size_t k = 0; k < n && !err; k++)
+      if (!isfinite(d->chan[a][k]))
+        err = tsk_diag_fail(diag, TSR_ERANGE,
+                            "process: channel %s overflows at sample %zu (acceleration too "
+                            "large for double precision)",
+                            tsr__axis_name(a), k);
   }
   free(work);
   free(tmp);

@@ -76,11 +76,16 @@ static int tsr__at2_npts_dt(tsr__lines *lr, double *npts, double *dt, tsk_diag *
   if (tsr__parse_double(s_dt, dt) != 0)
     return tsr__lines_fail(lr, diag, TSR_EFORMAT, "DT is not a number: \"%s\"", s_dt);
   if (!(*dt > 0.0)) return tsr__lines_fail(lr, diag, TSR_EFORMAT, "DT = %g s, must be > 0", *dt);
+  if (!isfinite(*dt * (*npts - 1.0)))
+    return tsr__lines_fail(lr, diag, TSR_ERANGE, "NPTS = %.0f at DT = %g s: the duration is not "
+                           "finite", *npts, *dt);
   return TSR_OK;
 }
 
-/* Reads the values after the header into vals, exactly npts of them. */
-static int tsr__at2_values(tsr__lines *lr, size_t npts, tsr__vec *vals, tsk_diag *diag) {
+/* Reads the values after the header into vals, exactly npts of them, each
+ * finite once multiplied by to_si. */
+static int tsr__at2_values(tsr__lines *lr, size_t npts, double to_si, tsr__vec *vals,
+                           tsk_diag *diag) {
   const unsigned long header_line = lr->lineno;
   int got;
   while ((got = tsr__lines_next(lr, diag)) == 1) {
@@ -91,6 +96,9 @@ static int tsr__at2_values(tsr__lines *lr, size_t npts, tsr__vec *vals, tsk_diag
       if (bad)
         return tsr__lines_fail(lr, diag, TSR_EFORMAT, "%s: \"%.40s\"",
                                bad == -1 ? "not a number" : "not a finite number", t);
+      if (!isfinite(v * to_si))
+        return tsr__lines_fail(lr, diag, TSR_ERANGE, "%g overflows when converted to SI units",
+                               v);
       if (vals->n == npts)
         return tsr__lines_fail(lr, diag, TSR_EFORMAT, "more values than NPTS = %zu (line %lu)",
                                npts, header_line);
@@ -138,7 +146,7 @@ int tsr_read_at2_stream(FILE *in, const char *label, int axis, tsr_record **out,
   int err = tsr__at2_header(&lr, title, sizeof title, &kind, &to_si, &npts, &dt, diag);
   if (err) return err;
   tsr__vec vals = {0};
-  err = tsr__at2_values(&lr, (size_t)npts, &vals, diag);
+  err = tsr__at2_values(&lr, (size_t)npts, to_si, &vals, diag);
   if (!err) err = tsr_record_create(vals.n, dt, kind, 1u << axis, out, diag);
   if (!err) {
     for (size_t k = 0; k < vals.n; k++) (*out)->chan[axis][k] = vals.v[k] * to_si;

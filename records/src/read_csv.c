@@ -93,6 +93,9 @@ static int tsr__csv_row(tsr__lines *lr, tsr__csv *csv, tsk_diag *diag) {
                              bad == -1 ? "not a number" : "not a finite number", field[c]);
     if (c == 0 && csv->col[0].n > 0 && !(v > csv->col[0].v[csv->col[0].n - 1]))
       return tsr__lines_fail(lr, diag, TSR_EFORMAT, "time %.9g s does not increase", v);
+    if (c > 0 && !isfinite(v * csv->to_si[c]))
+      return tsr__lines_fail(lr, diag, TSR_ERANGE,
+                             "column %d: %g overflows when converted to SI units", c + 1, v);
     const int err = tsr__vec_push(&csv->col[c], c == 0 ? v : v * csv->to_si[c]);
     if (err) return tsr__lines_fail(lr, diag, err, "%s", tsr_strerror(err));
   }
@@ -109,9 +112,15 @@ static int tsr__csv_uniform(tsr__lines *lr, const tsr__csv *csv, double *dt_s, t
     return tsr__lines_fail(lr, diag, TSR_EFORMAT, "%zu data rows, need at least 2", t->n);
   }
   const double dt = (t->v[t->n - 1] - t->v[0]) / (double)(t->n - 1);
+  if (!isfinite(dt) || !(dt > 0.0)) {
+    lr->lineno = (unsigned long)csv->line.v[t->n - 1];
+    return tsr__lines_fail(lr, diag, TSR_ERANGE,
+                           "times %.9g to %.9g s: the time step is not a finite number > 0",
+                           t->v[0], t->v[t->n - 1]);
+  }
   for (size_t k = 0; k < t->n; k++) {
     const double off = (t->v[k] - (t->v[0] + (double)k * dt)) / dt;
-    if (fabs(off) > TSR_CSV_TIME_TOL) {
+    if (!(fabs(off) <= TSR_CSV_TIME_TOL)) {
       lr->lineno = (unsigned long)csv->line.v[k];
       return tsr__lines_fail(lr, diag, TSR_EFORMAT,
                              "time %.9g s is %.3g dt off the uniform grid (dt = %.9g s from the "

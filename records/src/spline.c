@@ -3,6 +3,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_spline.h>
+#include <math.h>
 #include <stdlib.h>
 
 enum { TSR__END_KNOTS = 16 }; /* knots holding each end value: the spline settles there */
@@ -33,6 +34,11 @@ int tsr_spline_create(const tsr_record *d, tsr_spline **out, tsk_diag *diag) {
   if (!d || d->kind != TSR_DISPLACEMENT || d->n < 2)
     return tsk_diag_fail(diag, TSR_EINVAL, "spline: need a displacement record (process it first)");
   const size_t K = TSR__END_KNOTS, m = d->n + 2 * K;
+  /* x runs from -K dt to (n - 1 + K) dt: finite, or GSL sees repeated
+   * infinite knots, calls its error handler and the default one aborts. */
+  if (!isfinite((double)(m - 1) * d->dt_s))
+    return tsk_diag_fail(diag, TSR_ERANGE,
+                         "spline: %zu samples at dt = %g s: the knots overflow", d->n, d->dt_s);
   tsr_spline *s = calloc(1, sizeof *s);
   double *x = malloc(m * sizeof *x), *y = malloc(m * sizeof *y);
   int err = (!s || !x || !y) ? tsk_diag_fail(diag, TSR_ENOMEM, "spline: out of memory") : TSR_OK;

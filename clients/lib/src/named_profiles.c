@@ -42,6 +42,15 @@ int tsc_profile_add_named(tsc_profile_args *a, const char *name, char *err, size
   for (size_t i = 0; name && i < sizeof tsc__profiles / sizeof tsc__profiles[0]; i++) {
     const tsc__named *p = &tsc__profiles[i];
     if (strcmp(p->name, name) != 0) continue;
+    /* All terms or none: check the room on every axis before adding. */
+    size_t need[3] = {0, 0, 0};
+    for (size_t k = 0; k < sizeof p->terms / sizeof p->terms[0]; k++) need[p->terms[k].axis]++;
+    for (int ax = 0; ax < 3; ax++)
+      if (a->axis[ax].n_harm + need[ax] > TSK_MAX_HARMONICS) {
+        (void)snprintf(err, err_size, "--profile %s: at most %d harmonics per axis", name,
+                       TSK_MAX_HARMONICS);
+        return TSC_EXIT_USAGE;
+      }
     for (size_t k = 0; k < sizeof p->terms / sizeof p->terms[0]; k++) {
       const tsc__term *t = &p->terms[k];
       const tsk_harmonic h = {t->amp, t->freq_hz, t->phase_rad};
