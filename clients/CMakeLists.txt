@@ -5,3 +5,8 @@ add_subdirectory(trishake)
 if(TRISHAKE_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
+# ---- Fast DDS client (trishake-fastdds, issue 4) ------------------------
+if(TRISHAKE_DDS)
+  add_subdirectory(fastdds)
+endif()
+# ---- end of Fast DDS client ---------------------------------------------

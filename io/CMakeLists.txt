@@ -17,3 +17,4 @@ target_link_libraries(trishake_io PUBLIC trishake_model PkgConfig::JANSSON)
 set_target_properties(trishake_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # io/robots/ holds the robot files shipped with trishake (the paper's robot).
+install(FILES robots/paper-3prr.json DESTINATION share/trishake/robots)

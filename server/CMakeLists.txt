@@ -11,6 +11,8 @@ add_executable(trishaked
   src/publish.c
   src/routes.c
   src/predict_worker.c
+  src/pass.c
+  src/cache.c
   src/run_executor.c
   src/ramp_down.c
   src/pacing.c
@@ -21,8 +23,11 @@ add_executable(trishaked
 # POSIX.1-2008: clock_nanosleep, sigwait, strsignal (the tree is strict C11).
 target_compile_definitions(trishaked PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)
 find_package(Threads REQUIRED)
+# libsystemd: sd_notify (READY=1, STOPPING=1) under Type=notify.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 target_link_libraries(trishaked PRIVATE trishake_wire trishake_io trishake_records trishake_model
-  Threads::Threads m)
+  PkgConfig::SYSTEMD Threads::Threads m)
 
 # The loopback Cyclone configuration tests and demos use.
 set(TRISHAKE_CYCLONE_LOOPBACK ${CMAKE_CURRENT_SOURCE_DIR}/etc/cyclonedds-loopback.xml
@@ -34,3 +39,36 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_server.c)
     TRISHAKE_CYCLONE_LOOPBACK="${TRISHAKE_CYCLONE_LOOPBACK}")
   target_link_libraries(bench-server PRIVATE trishake_ddsclient trishake_client trishake_wire Threads::Threads m)
 endif()
+
+# ---- install: the daemon as a service -------------------------------------
+# trishaked goes to sbin: it is a system daemon that systemd starts (Debian
+# policy and the FHS put daemons in /usr/sbin); admins run it by hand only
+# for --check-config. The config and the unit name installed paths, which
+# are known only at install time (CPack installs with prefix /usr whatever
+# this build was configured with), so they are written then, from the
+# templates in etc/.
+install(TARGETS trishaked RUNTIME DESTINATION sbin)
+set(TSD_GEN ${CMAKE_CURRENT_BINARY_DIR}/installed)
+install(CODE "
+  set(TRISHAKE_SBIN \"\${CMAKE_INSTALL_PREFIX}/sbin\")
+  set(TRISHAKE_DATA_DIR \"\${CMAKE_INSTALL_PREFIX}/share/trishake\")
+  set(TRISHAKE_DOC_DIR \"\${CMAKE_INSTALL_PREFIX}/share/doc/trishake\")
+  set(TRISHAKE_ROBOT_INSTALLED \"\${CMAKE_INSTALL_PREFIX}/share/trishake/robots/paper-3prr.json\")
+  set(TRISHAKE_CONFIG_DIR /etc/trishake)
+  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/etc/trishaked@.service.in\"
+                 \"${TSD_GEN}/trishaked@.service\" @ONLY)
+  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/etc/trishaked.json.in\"
+                 \"${TSD_GEN}/trishaked.json\" @ONLY)
+")
+install(FILES ${TSD_GEN}/trishaked@.service DESTINATION lib/systemd/system)
+# /etc, not PREFIX/etc: the one place a Debian admin looks (a conffile in
+# the package, see cmake/Packaging.cmake).
+install(FILES ${TSD_GEN}/trishaked.json DESTINATION /etc/trishake)
+# Cyclone DDS configurations: loopback (one host), and the two examples for
+# a lab network (multicast, unicast peers) that a site copies and edits.
+foreach(xml cyclonedds-loopback.xml cyclonedds-multicast.xml cyclonedds-unicast.xml)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/etc/${xml})
+    install(FILES etc/${xml} DESTINATION share/trishake)
+  endif()
+endforeach()
+install(FILES README.md DESTINATION share/doc/trishake)

@@ -7,6 +7,7 @@ add_executable(trishake
 )
 target_link_libraries(trishake PRIVATE trishake_client trishake_io trishake_model)
 target_compile_definitions(trishake PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}")
+install(TARGETS trishake RUNTIME DESTINATION bin)
 
 # ---- DDS subcommands (submit, monitor, status, abort) -------------------
 # Written by the DDS engineer: add their sources and libraries here, inside

@@ -8,30 +8,42 @@
 
 static const char *const cmd = "status";
 
-enum { OPT_WAIT = TSC_DDS_OPT_FIRST_FREE };
+enum { OPT_WAIT = TSC_DDS_OPT_FIRST_FREE, OPT_LONG };
 
 static const char help[] =
-    "usage: trishake status [--domain N] [--bench ID] [--wait S]\n"
+    "usage: trishake status [--domain N] [--bench ID] [--wait S] [--long]\n"
     "\n"
     "Lists the trishake daemons on the domain: bench, host, pid, version, start time,\n"
     "block size, lead time, queue length and limits (mm, N at this edge). Without\n"
     "--wait it listens for one second. With --wait S it exits 0 as soon as a server\n"
     "(of --bench, if given) is there, 7 if none appears within S seconds (scripts\n"
-    "use this to wait for a daemon to be ready).\n"
+    "use this to wait for a daemon to be ready). --long adds to each line the bench's\n"
+    "state (from its BenchState: IDLE, RUNNING, RAMPING_DOWN, FAULT, ? if none came\n"
+    "within 0.5 s) and its robot (sides, link length in mm, masses in kg); without it\n"
+    "the line is the same as trishake-fastdds status prints.\n"
     "\n" TSC_DDS_HELP "  --wait S          wait up to S seconds for a server\n"
+    "  --long            add the bench state and the robot to each line\n"
     "  -h, --help        this help\n"
     "\n"
     "Exit status: 0 at least one server listed, 2 bad input, 7 none found.\n";
 
+enum { MAX_LISTED = 256 };
+
 typedef struct ctx {
   const char *bench; /* NULL: any */
   int shown;
+  tsdc_server_info *listed; /* MAX_LISTED of them */
 } ctx;
 
-static void show(void *p, const tsdc_server_info *i) {
+static void collect(void *p, const tsdc_server_info *i) {
   ctx *c = p;
-  if (c->bench && strcmp(i->bench_id, c->bench) != 0)
+  if ((c->bench && strcmp(i->bench_id, c->bench) != 0) || c->shown >= MAX_LISTED)
     return;
+  c->listed[c->shown++] = *i;
+}
+
+/* One line per server; with `mode` (-2: not asked for) the state and robot. */
+static void show(const tsdc_server_info *i, int mode) {
   char when[32] = "?";
   time_t t = (time_t)i->started_s;
   struct tm tm;
@@ -44,19 +56,27 @@ static void show(void *p, const tsdc_server_info *i) {
          i->lead_time_s, (unsigned)i->queue_max, i->default_ramp_s, i->abort_ramp_s,
          i->max_rate_hz, 1e3 * i->limits.stroke_half_m, i->limits.force_peak_N,
          1e3 * i->limits.speed_max_mps);
-  c->shown++;
+  if (mode == -2)
+    return;
+  const trishake_RobotDescription *r = &i->robot;
+  printf("  state=%s base_mm=%g platform_mm=%g link_mm=%g slider_kg=%g link_kg=%g "
+         "platform_kg=%g\n",
+         mode >= 0 ? tsw_bench_mode_name((trishake_BenchMode)mode) + 6 : "?",
+         1e3 * r->base_side_m, 1e3 * r->platform_side_m, 1e3 * r->link_length_m,
+         r->slider_mass_kg, r->link_mass_kg, r->platform_mass_kg);
 }
 
 int tsc_cmd_status(int argc, char **argv) {
   static const struct option longopts[] = {
       TSC_DDS_LONG_OPTIONS,
       {"wait", required_argument, NULL, OPT_WAIT},
+      {"long", no_argument, NULL, OPT_LONG},
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
   };
   tsc_dds_target target;
   tsc_dds_target_init(&target);
-  bool bench_given = false;
+  bool bench_given = false, long_form = false;
   double wait_s = 0;
   opterr = 0;
   int c;
@@ -75,23 +95,36 @@ int tsc_cmd_status(int argc, char **argv) {
         return TSC_EXIT_USAGE;
       continue;
     }
+    if (c == OPT_LONG) {
+      long_form = true;
+      continue;
+    }
     return tsc_cli_bad_option(cmd, c, argv);
   }
   if (tsc_dds_no_operands(cmd, argc, argv) != TSC_EXIT_OK)
     return TSC_EXIT_USAGE;
   tsdc_session s;
-  int st = tsc_dds_open(cmd, &target, TSDC_USE_INFO, &s);
+  static tsdc_server_info listed[MAX_LISTED];
+  int st = tsc_dds_open(cmd, &target, TSDC_USE_INFO | (long_form ? TSDC_USE_MONITOR : 0), &s);
   if (st != TSC_EXIT_OK)
     return st;
-  ctx cx = {.bench = bench_given ? target.bench : NULL, .shown = 0};
+  ctx cx = {.bench = bench_given ? target.bench : NULL, .shown = 0, .listed = listed};
   if (wait_s > 0 && bench_given) {
     char err[256];
     tsdc_server_info info;
     if (tsdc_wait_server(&s, wait_s, &info, err, sizeof err) == TSDC_OK)
-      show(&cx, &info);
+      collect(&cx, &info);
   } else {
-    tsdc_list_servers(&s, wait_s, wait_s > 0 ? 0 : 1.0, show, &cx);
+    tsdc_list_servers(&s, wait_s, wait_s > 0 ? 0 : 1.0, collect, &cx);
   }
+  static const char *ids[MAX_LISTED];
+  static int modes[MAX_LISTED];
+  for (int i = 0; i < cx.shown; i++)
+    ids[i] = listed[i].bench_id;
+  if (long_form)
+    tsdc_bench_modes(&s, 0.5, cx.shown, ids, modes);
+  for (int i = 0; i < cx.shown; i++)
+    show(&listed[i], long_form ? modes[i] : -2);
   tsdc_session_close(&s);
   if (cx.shown == 0) {
     tsc_cli_error(cmd, "no trishake server%s%s on domain %u", cx.bench ? " for bench " : "",

@@ -141,7 +141,7 @@ void tsw_force_unpack(const trishake_ForceBlock *force, tsk_sample *out) {
 
 trishake_Quantity tsw_quantity(tsk_quantity q) { return (trishake_Quantity)q; }
 
-dds_return_t tsw_summary_fill(trishake_Summary *w, const tsk_summary *s) {
+dds_return_t tsw_summary_fill(trishake_RequestSummary *w, const tsk_summary *s) {
   w->n_samples = s->n_samples;
   for (int j = 0; j < 3; j++) {
     w->peak_rho_m[j] = s->peak_rho_m[j];

@@ -64,9 +64,18 @@ dds_qos_t *tsw_reader_qos(tsw_topic t) {
   switch (t) {
   case TSW_REQUEST:
   case TSW_CONTROL:
-  case TSW_COMMAND:
-  case TSW_FORCE:
     return reliable(0, DDS_DURABILITY_VOLATILE);
+  case TSW_COMMAND:
+  case TSW_FORCE: {
+    /* At most TSW_READER_BLOCKS untaken blocks: a reliable sample beyond
+     * that waits in the writer (Cyclone stores it once the application
+     * has taken one, and acknowledges it only then), so a predict client's
+     * own KEEP_ALL writer blocks and the prediction goes as fast as the
+     * client takes it, not as fast as its DDS stack can buffer it. */
+    dds_qos_t *q = reliable(0, DDS_DURABILITY_VOLATILE);
+    dds_qset_resource_limits(q, TSW_READER_BLOCKS, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+    return q;
+  }
   case TSW_STATUS:
   case TSW_SERVER_INFO:
   case TSW_CONTROL_REPLY:

@@ -115,17 +115,34 @@ static tsk_profile paper1(tsc_profile_args *args, double duration_s, double ramp
   return v.profile;
 }
 
+/* What came back, counted (rows are not printed). */
+typedef struct tally {
+  uint64_t rows;
+  uint32_t max_block;  /* largest CommandBlock, samples */
+  double last_block_s; /* arrival of the last CommandBlock (CLOCK_MONOTONIC) */
+} tally;
+
 static int count_rows(void *ctx, const tsk_sample *s, size_t n) {
   (void)s;
-  *(uint64_t *)ctx += n;
+  ((tally *)ctx)->rows += n;
   return 0;
+}
+
+static void note_block(void *ctx, uint32_t block_seq, uint64_t first_sample, uint32_t count,
+                       double arrival_s) {
+  tally *t = ctx;
+  (void)block_seq;
+  (void)first_sample;
+  if (count > t->max_block)
+    t->max_block = count;
+  t->last_block_s = arrival_s;
 }
 
 static tsdc_outcome submit(tsdc_session *s, trishake_Mode mode, const tsk_profile *p,
                            double rate_hz, const char *id, tsdc_submit_result *res,
-                           uint64_t *rows) {
+                           tally *rows) {
   char err[512];
-  tsdc_callbacks cb = {.rows = count_rows, .ctx = rows};
+  tsdc_callbacks cb = {.rows = count_rows, .block = note_block, .ctx = rows};
   tsdc_submit_opts o = {.mode = mode, .profile = p, .rate_hz = rate_hz,
                         .timeout_s = 60 + p->duration_s, .request_id = id};
   tsdc_outcome oc = tsdc_submit(s, &o, &cb, res, err, sizeof err);
@@ -173,13 +190,29 @@ static double median_after(const char *path, const char *must, const char *tag, 
   return percentile(v, n, 0.5);
 }
 
-static void ddsperf_figures(const char *dir, uint32_t domain, size_t block_bytes, int secs) {
-  char dstr[16], dur[16], size[32], ping_log[PATH_MAX], sub_log[PATH_MAX];
+/* ddsperf pub -> sub throughput of samples of `bytes`, samples/s. */
+static double ddsperf_rate(const char *dir, const char *dstr, const char *dur, size_t bytes,
+                           int secs) {
+  char size[32], sub_log[PATH_MAX];
+  snprintf(size, sizeof size, "%zu", bytes);
+  snprintf(sub_log, sizeof sub_log, "%s/sub-%zu.log", dir, bytes);
+  char *sub[] = {"/usr/bin/ddsperf", "-i", (char *)dstr, "-D", (char *)dur, "sub", NULL};
+  char *pub[] = {"/usr/bin/ddsperf", "-i", (char *)dstr, "-D", (char *)dur, "-Qminmatch:1",
+                 "-Qinitwait:5", "pub", "size", size, NULL};
+  child a = spawn(sub, sub_log), b = spawn(pub, NULL);
+  reap(&b, secs + 10);
+  reap(&a, 5);
+  return 1e3 * median_after(sub_log, "total", "rate ", 1);
+}
+
+/* predict_block: samples per block of the long prediction (0: unknown),
+ * whose blocks get a same-size baseline of their own. */
+static void ddsperf_figures(const char *dir, uint32_t domain, size_t block_bytes,
+                            uint32_t predict_block, int secs) {
+  char dstr[16], dur[16], ping_log[PATH_MAX];
   snprintf(dstr, sizeof dstr, "%u", (unsigned)domain);
   snprintf(dur, sizeof dur, "%d", secs);
-  snprintf(size, sizeof size, "%zu", block_bytes);
   snprintf(ping_log, sizeof ping_log, "%s/ping.log", dir);
-  snprintf(sub_log, sizeof sub_log, "%s/sub.log", dir);
   char *pong[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "pong", NULL};
   char *ping[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "-Qminmatch:1", "-Qinitwait:5",
                   "ping", NULL};
@@ -189,16 +222,17 @@ static void ddsperf_figures(const char *dir, uint32_t domain, size_t block_bytes
   /* ping prints one-way latency (round trip / 2). */
   double one_way = median_after(ping_log, "mean", "50% ", 1);
   printf("ddsperf_rtt_us: %.1f us\n", 2 * one_way);
-  char *sub[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "sub", NULL};
-  char *pub[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "-Qminmatch:1", "-Qinitwait:5",
-                 "pub", "size", size, NULL};
-  a = spawn(sub, sub_log);
-  b = spawn(pub, NULL);
-  reap(&b, secs + 10);
-  reap(&a, 5);
-  double ks = median_after(sub_log, "total", "rate ", 1);
-  printf("ddsperf_samples_per_s_same_bytes: %.0f samples/s (%zu B)\n", 1e3 * ks, block_bytes);
+  printf("ddsperf_samples_per_s_same_bytes: %.0f samples/s (%zu B)\n",
+         ddsperf_rate(dir, dstr, dur, block_bytes, secs), block_bytes);
   fflush(stdout);
+  if (predict_block > 0) {
+    /* One CommandBlock of a long prediction (its later blocks). */
+    size_t bytes = (size_t)predict_block * 12 * 8 + 96;
+    double r = ddsperf_rate(dir, dstr, dur, bytes, secs);
+    printf("ddsperf_samples_per_s_predict_bytes: %.0f samples/s (%zu B, %.0f model samples/s)\n",
+           r, bytes, r * predict_block);
+    fflush(stdout);
+  }
 }
 
 int main(int argc, char **argv) {
@@ -260,7 +294,7 @@ int main(int argc, char **argv) {
     int got = 0;
     for (int i = 0; i < n + warm && lat; i++) {
       tsdc_submit_result res;
-      uint64_t rows = 0;
+      tally rows = {0};
       if (submit(&s, trishake_MODE_PREDICT, &p, 1000, NULL, &res, &rows) != TSDC_OK)
         goto out;
       if (i >= warm)
@@ -269,34 +303,49 @@ int main(int argc, char **argv) {
     printf("first_block_latency_us_p50: %.1f us\n", percentile(lat, (size_t)got, 0.5));
     printf("first_block_latency_us_p99: %.1f us\n", percentile(lat, (size_t)got, 0.99));
     free(lat);
-    tsc_profile_args_free(&pa);
-    /* What validation costs of that: the model over 1000 samples. */
+    /* What validation costs of that: the model over those 1000 samples,
+     * with the summary as the daemon's pass keeps it, on one thread
+     * (median of 21 after 3 not counted; p's harmonics live in pa). */
     tsk_model m;
     tsk_robot r = tsk_robot_default();
-    tsk_sample buf[1000];
+    static tsk_sample buf[1000];
     if (tsk_model_init(&m, &r, NULL) == TSK_OK) {
-      double t0 = tsdc_now_s();
-      for (int k = 0; k < 20; k++)
-        tsk_predict_block(&m, &p, 1000, 0, 1000, buf, NULL, NULL);
-      printf("validation_1000_samples_us: %.1f us\n", 1e6 * (tsdc_now_s() - t0) / 20);
+      double v[21];
+      for (int k = -3; k < 21; k++) {
+        tsk_summary sum;
+        tsk_summary_init(&sum);
+        double t0 = tsdc_now_s();
+        tsk_predict_block(&m, &p, 1000, 0, 1000, buf, &sum, NULL);
+        if (k >= 0)
+          v[k] = 1e6 * (tsdc_now_s() - t0);
+      }
+      printf("validation_1000_samples_us: %.1f us\n", percentile(v, 21, 0.5));
     }
+    tsc_profile_args_free(&pa);
     fflush(stdout);
   }
+  uint32_t predict_block = 0; /* samples per block of the long prediction */
   /* Throughput: 60 s at 10 kHz, samples delivered per second. */
   {
     double dur = quick ? 6 : 60;
     tsc_profile_args pa;
     tsk_profile p = paper1(&pa, dur, 0);
     tsdc_submit_result res;
-    uint64_t rows = 0;
+    tally rows = {0};
     double t0 = tsdc_now_s();
     tsdc_outcome oc = submit(&s, trishake_MODE_PREDICT, &p, 10000, NULL, &res, &rows);
     tsc_profile_args_free(&pa);
     if (oc != TSDC_OK)
       goto out;
     double t = tsdc_now_s() - t0;
-    printf("predict_samples_per_s: %.0f samples/s (%llu samples in %.2f s)\n", (double)rows / t,
-           (unsigned long long)rows, t);
+    printf("predict_samples_per_s: %.0f samples/s (%llu samples in %.2f s)\n",
+           (double)rows.rows / t, (unsigned long long)rows.rows, t);
+    /* Its stages as this client sees them: until the first block (the
+     * daemon's pass over every sample), then the blocks. */
+    printf("predict_first_block_ms: %.1f ms\n", 1e3 * (res.first_block_s - res.submitted_s));
+    printf("predict_delivery_ms: %.1f ms (blocks of up to %u samples)\n",
+           1e3 * (rows.last_block_s - res.first_block_s), (unsigned)rows.max_block);
+    predict_block = rows.max_block;
     fflush(stdout);
   }
   /* Pacing with three monitors attached. */
@@ -317,7 +366,7 @@ int main(int argc, char **argv) {
       char id[64];
       snprintf(id, sizeof id, "bench-pacing-%s-%d", names[i], (int)getpid());
       tsdc_submit_result res;
-      uint64_t rows = 0;
+      tally rows = {0};
       tsdc_outcome oc = submit(&s, trishake_MODE_RUN, &p, rates[i], id, &res, &rows);
       tsc_profile_args_free(&pa);
       if (oc != TSDC_OK)
@@ -338,7 +387,7 @@ int main(int argc, char **argv) {
   {
     /* One CommandBlock of block_size samples: 12 doubles each + header. */
     size_t bytes = (size_t)info.block_size * 12 * 8 + 96;
-    ddsperf_figures(dir, free_domain(domain + 1), bytes, quick ? 3 : 8);
+    ddsperf_figures(dir, free_domain(domain + 1), bytes, predict_block, quick ? 3 : 8);
   }
   status = 0;
 out:

@@ -9,6 +9,14 @@
         <NetworkInterface name="lo"/>
       </Interfaces>
       <AllowMulticast>false</AllowMulticast>
+      <!-- Loopback carries 64 KB datagrams: one per 64 KB of a large sample
+           instead of one per 14.7 KB (Cyclone's default, sized for an
+           Ethernet path). Each datagram costs a sendmsg and a recvmsg,
+           ~7-10 us each on the test VM whatever its size, so a prediction's
+           blocks go out with a quarter of the system calls (server/README.md,
+           "QoS"). -->
+      <MaxMessageSize>65500B</MaxMessageSize>
+      <FragmentSize>65000B</FragmentSize>
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
@@ -17,5 +25,16 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <Watermarks>
+        <!-- Start every writer at the high watermark (500 kB, Cyclone's
+             default) instead of growing to it from 30 kB: the daemon makes
+             new result writers for each client, and a prediction's blocks
+             (up to 480 kB) would otherwise wait for an acknowledgement one
+             by one; back-to-back short predictions waited on the previous
+             one's unacknowledged tail (first write p50 170 us, now 38 us). -->
+        <WhcHighInit>500kB</WhcHighInit>
+      </Watermarks>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -63,14 +63,22 @@ void tsd_request_free(tsd_request *r) {
   free(r);
 }
 
-void tsd_cond_wait_s(tsd_server *srv, double timeout_s) {
-  /* The condition variable uses CLOCK_MONOTONIC (set in main.c), so a
+static void cond_wait(pthread_cond_t *cond, pthread_mutex_t *lock, double timeout_s) {
+  /* The condition variables use CLOCK_MONOTONIC (set in main.c), so a
    * wall-clock step cannot stretch a wait. */
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   long long ns = (long long)(timeout_s * 1e9) + ts.tv_nsec;
   ts.tv_sec += (time_t)(ns / 1000000000LL);
   ts.tv_nsec = (long)(ns % 1000000000LL);
-  int rc = pthread_cond_timedwait(&srv->cond, &srv->lock, &ts);
+  int rc = pthread_cond_timedwait(cond, lock, &ts);
   (void)rc; /* ETIMEDOUT or a wakeup: callers re-check their predicate */
+}
+
+void tsd_cond_wait_s(tsd_server *srv, double timeout_s) {
+  cond_wait(&srv->cond, &srv->lock, timeout_s);
+}
+
+void tsd_cond_wait_predict_s(tsd_server *srv, double timeout_s) {
+  cond_wait(&srv->predict_cond, &srv->lock, timeout_s);
 }

@@ -48,7 +48,9 @@ static const setting settings[] = {
     {"monitor_rate_hz", "--monitor-rate", K_DOUBLE, OFF(monitor_rate_hz), 0.1, 1000,
      "BenchState rate, Hz (default 50)"},
     {"block_size", "--block-size", K_U32, OFF(block_size), 1, 100000,
-     "samples per block (default 200)"},
+     "samples per block of a run and of a prediction's first block (default 200)"},
+    {"predict_block_size", "--predict-block-size", K_U32, OFF(predict_block_size), 1, 100000,
+     "samples per block of a prediction after its first (default 5000)"},
     {"lead_time_s", "--lead-time", K_DOUBLE, OFF(lead_time_s), 0, 10,
      "a run block is published this long before it is due, s (default 0.05)"},
     {"queue_max", "--queue-max", K_U32, OFF(queue_max), 0, 1000,
@@ -69,6 +71,8 @@ static const setting settings[] = {
      "predictions delivered concurrently (default 4)"},
     {"cache_mb", "--cache-mb", K_U32, OFF(cache_mb), 0, 65536,
      "memory for predictions kept between check and delivery, MiB (default 256)"},
+    {"pass_threads", "--pass-threads", K_U32, OFF(pass_threads), 0, 16,
+     "threads of one prediction pass, 0 = one per online CPU (default 0)"},
     {"client_timeout_s", "--client-timeout", K_DOUBLE, OFF(client_timeout_s), 0.1, 3600,
      "a predict client that takes no data this long is dropped, s (default 10)"},
     {"log_level", "--log-level", K_LEVEL, OFF(log_level), 0, 0,
@@ -90,6 +94,7 @@ static void defaults(tsd_config *c) {
   snprintf(c->bench_id, sizeof c->bench_id, "bench-1");
   c->monitor_rate_hz = 50;
   c->block_size = 200;
+  c->predict_block_size = 5000;
   c->lead_time_s = 0.05;
   c->queue_max = 4;
   c->default_ramp_s = 0.1;
@@ -100,6 +105,7 @@ static void defaults(tsd_config *c) {
   c->max_record_samples = 2000000;
   c->predict_workers = 4;
   c->cache_mb = 256;
+  c->pass_threads = 0;
   c->client_timeout_s = 10;
   c->log_level = TSD_INFO;
   c->robot = tsk_robot_default();

@@ -17,7 +17,8 @@ typedef struct tsd_config {
   char bench_id[TSD_ID_MAX];
   char robot_file[512];     /* "" = the paper's robot */
   double monitor_rate_hz;   /* BenchState rate */
-  uint32_t block_size;      /* samples per CommandBlock/ForceBlock */
+  uint32_t block_size;      /* samples per CommandBlock/ForceBlock (runs; a prediction's first) */
+  uint32_t predict_block_size; /* samples per block of a prediction after its first */
   double lead_time_s;       /* a run block is published this long before it is due */
   uint32_t queue_max;       /* runs waiting behind the running one */
   double default_ramp_s;    /* ramp a run gets when it asks for none */
@@ -28,6 +29,7 @@ typedef struct tsd_config {
   uint32_t max_record_samples; /* per channel of a sampled record */
   uint32_t predict_workers; /* threads delivering predictions concurrently */
   uint32_t cache_mb;        /* memory for keeping predictions between pass and delivery */
+  uint32_t pass_threads;    /* threads of one prediction pass (0: one per online CPU) */
   double client_timeout_s;  /* a predict client that takes nothing this long is lost */
   int log_level;            /* tsd_level */
   tsk_robot robot;          /* robot file + limit overrides, validated */

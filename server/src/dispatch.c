@@ -10,6 +10,7 @@ enum { TAKE_MAX = 16 };
 
 static void handle_request(tsd_server *srv, const trishake_ProfileRequest *rq,
                            dds_instance_handle_t requester) {
+  double received_s = tsd_now_s();
   /* Requests for other benches belong to other daemons on the domain. */
   if (rq->bench_id[0] && strcmp(rq->bench_id, srv->cfg.bench_id) != 0) {
     tsd_logf(&srv->log, TSD_DEBUG, "ignoring %s for bench %s", rq->request_id, rq->bench_id);
@@ -40,13 +41,18 @@ static void handle_request(tsd_server *srv, const trishake_ProfileRequest *rq,
     return;
   }
   r->requester = requester;
-  tsd_logf(&srv->log, TSD_INFO, "%s from %s: %s, %g s at %g Hz, ramp %g s%s", r->request_id,
+  r->received_s = received_s;
+  /* Formatted now, logged once the request is on its way: a predict
+   * worker may start (and even finish and free it) meanwhile. */
+  char line[512];
+  snprintf(line, sizeof line, "%s from %s: %s, %g s at %g Hz, ramp %g s%s", r->request_id,
            r->client_name, r->mode == trishake_MODE_RUN ? "run" : "predict",
            r->profile.duration_s, r->rate_hz, r->profile.ramp_s,
            r->server_ramp ? " (server default)" : "");
   pthread_mutex_lock(&srv->lock);
   if (srv->stopping) {
     pthread_mutex_unlock(&srv->lock);
+    tsd_logf(&srv->log, TSD_INFO, "%s", line);
     tsd_status_publish(srv, r, trishake_REQ_REJECTED, trishake_REASON_SHUTDOWN,
                        "the server is shutting down", NULL);
     tsd_request_free(r);
@@ -54,21 +60,28 @@ static void handle_request(tsd_server *srv, const trishake_ProfileRequest *rq,
   }
   if (r->mode == trishake_MODE_PREDICT) {
     tsd_queue_push(&srv->predict_q, r);
-  } else if ((srv->running || srv->runs_pending > 0) &&
-             srv->runs_pending >= srv->cfg.queue_max) { /* it would have to wait */
+    /* One request, one worker: the others (and the run threads) sleep on. */
+    pthread_cond_signal(&srv->predict_cond);
     pthread_mutex_unlock(&srv->lock);
+    tsd_logf(&srv->log, TSD_INFO, "%s", line);
+    return;
+  }
+  if ((srv->running || srv->runs_pending > 0) &&
+      srv->runs_pending >= srv->cfg.queue_max) { /* it would have to wait */
     char msg[128];
     snprintf(msg, sizeof msg, "queue full (%u runs waiting, queue_max %u)",
              (unsigned)srv->runs_pending, (unsigned)srv->cfg.queue_max);
+    pthread_mutex_unlock(&srv->lock);
+    tsd_logf(&srv->log, TSD_INFO, "%s", line);
     tsd_status_publish(srv, r, trishake_REQ_REJECTED, trishake_REASON_QUEUE_FULL, msg, NULL);
     tsd_request_free(r);
     return;
-  } else {
-    srv->runs_pending++;
-    tsd_queue_push(&srv->validate_q, r);
   }
+  srv->runs_pending++;
+  tsd_queue_push(&srv->validate_q, r);
   pthread_cond_broadcast(&srv->cond);
   pthread_mutex_unlock(&srv->lock);
+  tsd_logf(&srv->log, TSD_INFO, "%s", line);
 }
 
 void tsd_dispatch_requests(tsd_server *srv) {

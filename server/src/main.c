@@ -5,9 +5,10 @@
  *
  * Threads: main (DDS waitset: requests, controls, shutdown), signals
  * (sigwait; triggers the guard condition), monitor (BenchState), run
- * validator, run thread, predict workers.
+ * validator, run thread, predict workers, pass helpers.
  */
 #include <signal.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,10 +16,16 @@
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
+#include <systemd/sd-daemon.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
+#include "cache.h"
 #include "dds_setup.h"
 #include "dispatch.h"
 #include "monitor.h"
+#include "pass.h"
 #include "predict_worker.h"
 #include "publish.h"
 #include "routes.h"
@@ -59,17 +66,45 @@ static void *signal_main(void *arg) {
   }
 }
 
+/* Every result block is serialised into a ~200 KB buffer that lives until
+ * the client acknowledges it, then is freed by another thread. With glibc's
+ * defaults (buffers above 128 KB mapped and unmapped one by one, the heap
+ * top given back above 128 KB) each block's pages are faulted in afresh:
+ * measured 1300-1750 page faults (~4 us each on the test VM) per 600 000
+ * sample prediction and twice the flow-control waits; with these, ~110.
+ * Freed memory then stays for reuse, bounded by the peak in use (the
+ * writers' unacknowledged data; kept predictions have their own pool). */
+static void malloc_policy(void) {
+#ifdef __GLIBC__
+  const char *t = getenv("GLIBC_TUNABLES"); /* the user's own tuning wins */
+  if ((t && strstr(t, "glibc.malloc.")) || getenv("MALLOC_TRIM_THRESHOLD_") ||
+      getenv("MALLOC_MMAP_THRESHOLD_"))
+    return;
+  (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  (void)mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
+
 static int init_sync(tsd_server *srv) {
   pthread_condattr_t ca;
   if (pthread_mutex_init(&srv->lock, NULL) || pthread_mutex_init(&srv->status_lock, NULL) ||
       pthread_mutex_init(&srv->routes_lock, NULL) || pthread_condattr_init(&ca) ||
-      pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) || pthread_cond_init(&srv->cond, &ca))
+      pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) || pthread_cond_init(&srv->cond, &ca) ||
+      pthread_cond_init(&srv->predict_cond, &ca))
     return -1;
   pthread_condattr_destroy(&ca);
   return 0;
 }
 
 static int start_threads(tsd_server *srv) {
+  /* The pass of one prediction spreads over pass_threads threads: its
+   * worker and pass_threads - 1 helpers shared by all workers. */
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  uint32_t pass_threads = srv->cfg.pass_threads ? srv->cfg.pass_threads
+                          : cpus > 1              ? (uint32_t)(cpus < 16 ? cpus : 16)
+                                                  : 1;
+  if (tsd_pass_pool_start(srv, pass_threads - 1) < 0)
+    return -1;
   srv->n_workers = srv->cfg.predict_workers;
   srv->workers = calloc(srv->n_workers, sizeof *srv->workers);
   if (!srv->workers)
@@ -115,10 +150,12 @@ static void shutdown_all(tsd_server *srv) {
   pthread_mutex_lock(&srv->lock);
   srv->stopping = true;
   pthread_cond_broadcast(&srv->cond);
+  pthread_cond_broadcast(&srv->predict_cond);
   pthread_mutex_unlock(&srv->lock);
   pthread_join(srv->runner, NULL);
   for (uint32_t i = 0; i < srv->n_workers; i++)
     pthread_join(srv->workers[i], NULL);
+  tsd_pass_pool_stop(srv);
   pthread_join(srv->validator, NULL);
   pthread_join(srv->monitor, NULL);
   fail_queue(srv, &srv->predict_q);
@@ -138,6 +175,42 @@ static void shutdown_all(tsd_server *srv) {
   tsd_routes_wait_acks(srv, deadline);
 }
 
+/* A message to systemd's notification socket (see sd_notify(3)); failures
+ * are logged, never fatal: the daemon works without a service manager. */
+__attribute__((format(printf, 2, 3))) static void notify(tsd_server *srv, const char *fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  int rc = sd_notify(0, msg);
+  if (rc < 0)
+    tsd_logf(&srv->log, TSD_WARN, "sd_notify: %s", strerror(-rc));
+}
+
+/* `--check-config FILE` (like `nginx -t`): FILE is read exactly as
+ * `--config FILE` would be, so the flag is rewritten in place and the one
+ * config reader does the rest; main stops before anything touches DDS. */
+static int check_config_args(int argc, char **argv, const char **file, char *err,
+                             size_t err_size) {
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--config") == 0) {
+      i++;
+      continue;
+    }
+    if (strcmp(argv[i], "--check-config") != 0)
+      continue;
+    if (*file || i + 1 >= argc) {
+      snprintf(err, err_size, "--check-config: needs one file name, given once");
+      return -1;
+    }
+    static char config_flag[] = "--config";
+    argv[i] = config_flag;
+    *file = argv[++i];
+  }
+  return 0;
+}
+
 int main(int argc, char **argv) {
   /* GSL's default error handler aborts the process; the records library
    * checks every GSL return itself, so a bad record becomes a rejection. */
@@ -148,22 +221,35 @@ int main(int argc, char **argv) {
     return 1;
   }
   char err[512] = "";
-  int crc = tsd_config_from_args(&srv->cfg, argc, argv, err, sizeof err);
-  if (crc != 0) {
-    if (crc > 0)
-      tsd_config_usage(stdout);
+  const char *check = NULL;
+  int crc = check_config_args(argc, argv, &check, err, sizeof err);
+  if (crc == 0)
+    crc = tsd_config_from_args(&srv->cfg, argc, argv, err, sizeof err);
+  if (crc > 0) {
+    tsd_config_usage(stdout);
+    printf("  --check-config FILE    validate FILE (as --config), its robot file and the other\n"
+           "                         flags, print the verdict, exit 0 (ok) or 2; no DDS\n");
+    free(srv);
+    return 0;
+  }
+  tsk_diag diag = {{0}};
+  if (crc == 0 && tsk_model_init(&srv->model, &srv->cfg.robot, &diag) < 0) {
+    snprintf(err, sizeof err, "robot: %s", diag.msg);
+    crc = -1;
+  }
+  if (crc < 0 || check) {
+    if (check && crc == 0)
+      printf("trishaked: configuration %s is ok\n", check);
+    else if (check)
+      fprintf(stderr, "trishaked: configuration %s: %s\n", check, err);
     else
       fprintf(stderr, "trishaked: %s\n", err);
     free(srv);
-    return crc > 0 ? 0 : 2;
+    return crc == 0 ? 0 : 2;
   }
   srv->log.level = (tsd_level)srv->cfg.log_level;
-  tsk_diag diag = {{0}};
-  if (tsk_model_init(&srv->model, &srv->cfg.robot, &diag) < 0) {
-    tsd_logf(&srv->log, TSD_ERROR, "robot: %s", diag.msg);
-    free(srv);
-    return 1;
-  }
+  srv->log.journal = tsd_log_stderr_is_journal();
+  malloc_policy();
   /* Block the signals before DDS starts its threads, so that only the
    * signal thread ever takes them. */
   signal_ctx sc = {.srv = srv, .exiting = false};
@@ -197,7 +283,13 @@ int main(int argc, char **argv) {
            srv->cfg.lead_time_s, (unsigned)srv->cfg.queue_max, srv->cfg.default_ramp_s,
            srv->cfg.abort_ramp_s, srv->cfg.robot.limits.stroke_half_m,
            srv->cfg.robot.limits.force_peak_N, srv->cfg.robot.limits.speed_max_mps);
+  /* systemd (Type=notify): ready once the entities exist and ServerInfo is
+   * out, so `systemctl start` returns when clients can find the bench. A
+   * no-op without NOTIFY_SOCKET. */
+  notify(srv, "READY=1\nSTATUS=serving %s on domain %u", srv->cfg.bench_id,
+         (unsigned)srv->cfg.domain_id);
   serve_loop(srv);
+  notify(srv, "STOPPING=1\nSTATUS=shutting down: ramping down, failing queued requests");
   shutdown_all(srv);
   pthread_mutex_lock(&srv->lock);
   sc.exiting = true;
@@ -215,9 +307,11 @@ out:
   if (rc < 0)
     tsd_logf(&srv->log, TSD_WARN, "deleting the participant: %s", dds_strretcode(rc));
   tsd_routes_free(srv);
+  tsd_cache_trim(srv, -1);
   tsd_idset_fini(&srv->ids);
   free(srv->workers);
   pthread_cond_destroy(&srv->cond);
+  pthread_cond_destroy(&srv->predict_cond);
   pthread_mutex_destroy(&srv->lock);
   pthread_mutex_destroy(&srv->status_lock);
   pthread_mutex_destroy(&srv->routes_lock);

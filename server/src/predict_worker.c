@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cache.h"
+#include "pass.h"
 #include "publish.h"
 #include "routes.h"
 #include "validate.h"
@@ -12,8 +14,7 @@ int tsd_wait_requester(tsd_server *srv, const tsd_request *r, const tsd_sink *si
                        double timeout_s) {
   double deadline = tsd_now_s() + timeout_s;
   for (;;) {
-    if (tsw_writer_reaches_publisher(sink->wr_cmd, srv->rd_request, r->requester) == 1 &&
-        tsw_writer_reaches_publisher(sink->wr_force, srv->rd_request, r->requester) == 1)
+    if (tsd_sink_reaches(srv, sink, r->requester))
       return 0;
     if (tsd_now_s() > deadline)
       return -1;
@@ -30,29 +31,46 @@ static verdict should_stop(tsd_server *srv, tsd_request *r) {
   return v;
 }
 
+/* How delivery went, for the debug log. */
+typedef struct delivery_stats {
+  uint32_t writes, waited; /* writes; those that took > 1 ms (flow control) */
+  uint32_t timeouts;       /* writes that ran into max_blocking_time */
+  double write_s, max_write_s;
+} delivery_stats;
+
 /* Writes one sample to a per-client KEEP_ALL writer: a timeout means that
  * client is not taking data; retry until it does, it goes away, the
  * request is stopped, or client_timeout_s pass without progress. */
-static verdict write_with_flow_control(tsd_server *srv, tsd_request *r, const tsd_sink *sink,
-                                       dds_entity_t wr, const void *sample) {
-  double give_up = tsd_now_s() + srv->cfg.client_timeout_s;
+static verdict write_with_flow_control(tsd_server *srv, tsd_request *r, dds_entity_t wr,
+                                       const void *sample, delivery_stats *ds) {
+  double t0 = tsd_now_s(), give_up = t0 + srv->cfg.client_timeout_s;
+  verdict v = GO_ON;
   for (;;) {
     dds_return_t rc = dds_write(wr, sample);
     if (rc >= 0)
-      return GO_ON;
-    verdict v = should_stop(srv, r);
-    if (v != GO_ON)
-      return v;
+      break;
+    if ((v = should_stop(srv, r)) != GO_ON)
+      break;
     if (rc != DDS_RETCODE_TIMEOUT) {
       tsd_logf(&srv->log, TSD_ERROR, "%s: writing a block: %s", r->request_id,
                dds_strretcode(rc));
-      return STOP_CLIENT_LOST;
+      v = STOP_CLIENT_LOST;
+      break;
     }
+    ds->timeouts++;
     if (tsw_writer_reaches_publisher(wr, srv->rd_request, r->requester) != 1 ||
-        tsd_now_s() > give_up)
-      return STOP_CLIENT_LOST;
-    (void)sink;
+        tsd_now_s() > give_up) {
+      v = STOP_CLIENT_LOST;
+      break;
+    }
   }
+  double dt = tsd_now_s() - t0;
+  ds->writes++;
+  ds->write_s += dt;
+  ds->waited += dt > 1e-3;
+  if (dt > ds->max_write_s)
+    ds->max_write_s = dt;
+  return v;
 }
 
 static void finish(tsd_server *srv, tsd_request *r, verdict v, uint64_t done, const char *msg) {
@@ -76,67 +94,33 @@ static void finish(tsd_server *srv, tsd_request *r, verdict v, uint64_t done, co
   }
 }
 
-static void serve_kept(tsd_server *srv, tsd_request *r, tsd_blockbuf *buf,
-                       const tsk_sample *kept);
+/* A predict worker's own memory. */
+typedef struct worker {
+  tsd_blockbuf buf; /* blocks computed at delivery (nothing kept) */
+  tsk_sample *scratch; /* TSD_PASS_CHUNK_MAX samples for the pass */
+} worker;
 
-/* Memory for keeping a prediction between its pass and its delivery, from
- * the budget cache_mb (guarded by srv->lock); NULL when it does not fit:
- * the samples are then computed twice. */
-static tsk_sample *cache_take(tsd_server *srv, uint64_t n) {
-  size_t bytes = (size_t)n * sizeof(tsk_sample);
-  tsk_sample *mem = NULL;
-  pthread_mutex_lock(&srv->lock);
-  if (bytes <= srv->cache_free_bytes && (mem = malloc(bytes)) != NULL)
-    srv->cache_free_bytes -= bytes;
-  pthread_mutex_unlock(&srv->lock);
-  return mem;
-}
-
-static void cache_give(tsd_server *srv, tsk_sample *mem, uint64_t n) {
-  if (!mem)
-    return;
-  free(mem);
-  pthread_mutex_lock(&srv->lock);
-  srv->cache_free_bytes += (size_t)n * sizeof(tsk_sample);
-  pthread_mutex_unlock(&srv->lock);
-}
-
-static void serve(tsd_server *srv, tsd_request *r, tsd_blockbuf *buf) {
-  verdict early = should_stop(srv, r); /* aborted while it waited */
-  if (early != GO_ON) {
-    finish(srv, r, early, 0, NULL);
-    return;
-  }
-  tsk_sample *kept = cache_take(srv, r->n_samples);
-  serve_kept(srv, r, buf, kept);
-  cache_give(srv, kept, r->n_samples);
-}
-
-static void serve_kept(tsd_server *srv, tsd_request *r, tsd_blockbuf *buf, const tsk_sample *kept) {
-  tsd_verdict vd;
-  if (tsd_prediction_pass_keep(srv, r, &vd, (tsk_sample *)kept) < 0) {
-    tsd_status_publish(srv, r, trishake_REQ_REJECTED, vd.reason, vd.message,
-                       &(tsd_status_extra){.with_summary = true});
-    return;
-  }
-  tsd_sink sink;
-  tsd_sink_acquire(srv, r, true, &sink);
-  if (tsd_wait_requester(srv, r, &sink, 5.0) < 0) {
+/* Delivers every block of r (its pass accepted it) to the client: from
+ * `packed` (the pass kept the samples) or computed again block by block. */
+static void deliver(tsd_server *srv, tsd_request *r, worker *w, const tsd_sink *sink,
+                    const tsd_plan *plan, double *packed, const tsd_verdict *vd, double t_pass_s) {
+  tsd_blockbuf *buf = &w->buf;
+  if (tsd_wait_requester(srv, r, sink, 5.0) < 0) {
     finish(srv, r, STOP_CLIENT_LOST, 0, NULL);
-    tsd_sink_release(srv, &sink);
     return;
   }
-  tsd_status_publish(srv, r, trishake_REQ_ACCEPTED, trishake_REASON_NONE, vd.message,
-                     &(tsd_status_extra){.with_summary = true});
-  const uint32_t bs = srv->cfg.block_size;
+  double t_matched = tsd_now_s(), t_first = 0, t_write0 = 0;
   verdict v = GO_ON;
-  uint64_t k = 0;
+  uint64_t k = 0, n_blocks = tsd_plan_blocks(plan);
   double next_progress = tsd_now_s() + 1.0;
   tsk_diag diag = {{0}};
-  for (uint32_t seq = 0; k < r->n_samples && v == GO_ON; seq++) {
-    uint32_t count = (uint32_t)(r->n_samples - k < bs ? r->n_samples - k : bs);
-    if (kept) {
-      memcpy(buf->samples, kept + k, count * sizeof *kept);
+  delivery_stats ds = {0};
+  for (uint64_t b = 0; b < n_blocks && v == GO_ON; b++) {
+    uint32_t count = tsd_plan_count(plan, b), seq = (uint32_t)b;
+    bool last = b + 1 == n_blocks;
+    if (packed) {
+      tsd_blockbuf_prepare_packed(buf, r, seq, k, count, last,
+                                  packed + TSD_PACKED_DOUBLES * k);
     } else if (tsk_predict_block(&srv->model, &r->profile, r->rate_hz, k, count, buf->samples,
                                  NULL, &diag) < 0) {
       /* The pass accepted every sample, so this cannot happen; say so
@@ -144,13 +128,23 @@ static void serve_kept(tsd_server *srv, tsd_request *r, tsd_blockbuf *buf, const
       tsd_logf(&srv->log, TSD_ERROR, "%s: %s", r->request_id, diag.msg);
       tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_INTERNAL, diag.msg,
                          &(tsd_status_extra){.samples_done = k});
-      tsd_sink_release(srv, &sink);
       return;
+    } else {
+      tsd_blockbuf_prepare(buf, r, seq, k, count, last);
     }
-    tsd_blockbuf_prepare(buf, r, seq, k, count, k + count == r->n_samples);
-    v = write_with_flow_control(srv, r, &sink, sink.wr_cmd, &buf->cmd);
+    if (b == 0)
+      t_write0 = tsd_now_s();
+    v = write_with_flow_control(srv, r, sink->wr_cmd, &buf->cmd, &ds);
     if (v == GO_ON)
-      v = write_with_flow_control(srv, r, &sink, sink.wr_force, &buf->force);
+      v = write_with_flow_control(srv, r, sink->wr_force, &buf->force, &ds);
+    if (b == 0) {
+      t_first = tsd_now_s();
+      /* After the first block rather than before it: the client's first
+       * data does not wait for the status write (two topics are not
+       * ordered for a reader anyway; RUNNING and DONE still come after). */
+      tsd_status_publish(srv, r, trishake_REQ_ACCEPTED, trishake_REASON_NONE, vd->message,
+                         &(tsd_status_extra){.with_summary = true});
+    }
     if (v == GO_ON)
       k += count;
     if (v == GO_ON && k < r->n_samples && tsd_now_s() > next_progress) {
@@ -161,8 +155,48 @@ static void serve_kept(tsd_server *srv, tsd_request *r, tsd_blockbuf *buf, const
     if (v == GO_ON)
       v = should_stop(srv, r);
   }
-  finish(srv, r, v, k, vd.message);
+  double t_end = tsd_now_s();
+  finish(srv, r, v, k, vd->message);
+  tsd_logf(&srv->log, TSD_DEBUG,
+           "predict %s: %llu samples, %llu blocks%s; pass %.0f us, match %.0f us, first block "
+           "written %.0f us after the request arrived (its writes %.0f us); delivery %.1f ms, "
+           "%u writes %.1f ms, %u waited > 1 ms (max %.1f ms), %u timeouts TMPABS %.6f",
+           r->request_id, (unsigned long long)r->n_samples, (unsigned long long)n_blocks,
+           packed ? "" : " (not kept: computed twice)", 1e6 * t_pass_s,
+           1e6 * (t_matched - r->received_s - t_pass_s), 1e6 * (t_first - r->received_s),
+           1e6 * (t_first - t_write0),
+           1e3 * (t_end - t_matched), ds.writes, 1e3 * ds.write_s, ds.waited,
+           1e3 * ds.max_write_s, ds.timeouts, r->received_s);
+}
+
+static void serve(tsd_server *srv, tsd_request *r, worker *w) {
+  verdict early = should_stop(srv, r); /* aborted while it waited */
+  if (early != GO_ON) {
+    finish(srv, r, early, 0, NULL);
+    return;
+  }
+  /* The client's own writers first (created on its first request): their
+   * discovery by the client then runs alongside the pass. A block that
+   * arrives before the client knows its writer is dropped by the client
+   * and sent again only after a heartbeat: measured ~100 ms stalls for
+   * one-shot clients when the writers were created after the pass.
+   * Creating writers sends nothing of the request. */
+  tsd_sink sink;
+  tsd_sink_acquire(srv, r, true, &sink);
+  tsd_plan plan;
+  tsd_plan_init(&plan, r->n_samples, srv->cfg.block_size, srv->cfg.predict_block_size);
+  tsd_region *kept =
+      tsd_cache_take(srv, (size_t)r->n_samples * TSD_PACKED_DOUBLES * sizeof(double));
+  double *packed = kept ? kept->mem : NULL;
+  double t0 = tsd_now_s();
+  tsd_verdict vd;
+  if (tsd_predict_pass(srv, r, &plan, packed, w->scratch, &vd) < 0)
+    tsd_status_publish(srv, r, trishake_REQ_REJECTED, vd.reason, vd.message,
+                       &(tsd_status_extra){.with_summary = true});
+  else
+    deliver(srv, r, w, &sink, &plan, packed, &vd, tsd_now_s() - t0);
   tsd_sink_release(srv, &sink);
+  tsd_cache_give(srv, kept);
 }
 
 static void set_live(tsd_server *srv, tsd_request *r, tsd_request *value) {
@@ -176,21 +210,31 @@ static void set_live(tsd_server *srv, tsd_request *r, tsd_request *value) {
 
 void *tsd_predict_worker_main(void *arg) {
   tsd_server *srv = arg;
-  tsd_blockbuf buf;
-  if (tsd_blockbuf_init(&buf, srv->cfg.block_size) < 0) {
+  worker w;
+  uint32_t cap = srv->cfg.block_size > srv->cfg.predict_block_size ? srv->cfg.block_size
+                                                                    : srv->cfg.predict_block_size;
+  w.scratch = malloc(TSD_PASS_CHUNK_MAX * sizeof *w.scratch);
+  if (!w.scratch || tsd_blockbuf_init(&w.buf, cap) < 0) {
     tsd_logf(&srv->log, TSD_ERROR, "predict worker: out of memory");
+    free(w.scratch);
     return NULL;
   }
   pthread_mutex_lock(&srv->lock);
   while (!srv->stopping) {
     tsd_request *r = tsd_queue_pop(&srv->predict_q);
     if (!r) {
-      tsd_cond_wait_s(srv, 1.0);
+      tsd_cond_wait_predict_s(srv, 1.0);
+      if (!srv->predict_q.head && !srv->stopping) {
+        /* Idle: give back kept-prediction memory nobody used for a while. */
+        pthread_mutex_unlock(&srv->lock);
+        tsd_cache_trim(srv, TSD_CACHE_IDLE_S);
+        pthread_mutex_lock(&srv->lock);
+      }
       continue;
     }
     set_live(srv, r, r);
     pthread_mutex_unlock(&srv->lock);
-    serve(srv, r, &buf);
+    serve(srv, r, &w);
     pthread_mutex_lock(&srv->lock);
     set_live(srv, r, NULL);
     pthread_mutex_unlock(&srv->lock);
@@ -198,6 +242,7 @@ void *tsd_predict_worker_main(void *arg) {
     pthread_mutex_lock(&srv->lock);
   }
   pthread_mutex_unlock(&srv->lock);
-  tsd_blockbuf_fini(&buf);
+  tsd_blockbuf_fini(&w.buf);
+  free(w.scratch);
   return NULL;
 }

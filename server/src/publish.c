@@ -125,8 +125,8 @@ void tsd_blockbuf_fini(tsd_blockbuf *b) {
   memset(b, 0, sizeof *b);
 }
 
-void tsd_blockbuf_prepare(tsd_blockbuf *b, const tsd_request *r, uint32_t block_seq,
-                          uint64_t first_sample, uint32_t count, bool last) {
+static void blockbuf_header(tsd_blockbuf *b, const tsd_request *r, uint32_t block_seq,
+                            uint64_t first_sample, uint32_t count, bool last) {
   trishake_BlockHeader h;
   h.bench_id = (char *)r->bench_id;
   h.request_id = (char *)r->request_id;
@@ -139,7 +139,33 @@ void tsd_blockbuf_prepare(tsd_blockbuf *b, const tsd_request *r, uint32_t block_
   b->cmd.bench_id = b->force.bench_id = h.bench_id;
   b->cmd.request_id = b->force.request_id = h.request_id;
   b->cmd.hdr = b->force.hdr = h;
+}
+
+/* Points the five sequences at 15 * count doubles laid out as pose,
+ * rho_m, rhodot_mps, rhoddot_mps2, tau_N (3 * count each). */
+static void blockbuf_point(tsd_blockbuf *b, double *p, uint32_t count) {
+  dds_sequence_double *seqs[5] = {&b->cmd.pose, &b->cmd.rho_m, &b->cmd.rhodot_mps,
+                                  &b->cmd.rhoddot_mps2, &b->force.tau_N};
+  for (int i = 0; i < 5; i++) {
+    seqs[i]->_buffer = p;
+    seqs[i]->_maximum = seqs[i]->_length = 3 * count;
+    seqs[i]->_release = false;
+    p += 3 * (size_t)count;
+  }
+}
+
+void tsd_blockbuf_prepare(tsd_blockbuf *b, const tsd_request *r, uint32_t block_seq,
+                          uint64_t first_sample, uint32_t count, bool last) {
+  blockbuf_header(b, r, block_seq, first_sample, count, last);
+  blockbuf_point(b, b->mem, count);
   tsw_blocks_fill(&b->cmd, &b->force, b->samples, count);
+}
+
+void tsd_blockbuf_prepare_packed(tsd_blockbuf *b, const tsd_request *r, uint32_t block_seq,
+                                 uint64_t first_sample, uint32_t count, bool last,
+                                 double *packed) {
+  blockbuf_header(b, r, block_seq, first_sample, count, last);
+  blockbuf_point(b, packed, count);
 }
 
 static void robot_description(const tsk_robot *r, trishake_RobotDescription *d) {

@@ -33,7 +33,7 @@ bool tsd_record_present(const trishake_ProfileRequest *rq) {
 /* Field checks, before anything is allocated: a peer can send any lengths. */
 static int check(const trishake_ProfileRequest *rq, uint32_t max_samples, uint32_t *n_out,
                  unsigned *axes_out, tsd_verdict *v) {
-  const trishake_Record *rec = &rq->record;
+  const trishake_MotionRecord *rec = &rq->record;
   if (!isfinite(rec->dt_s) || !(rec->dt_s > 0))
     return invalid(v, trishake_REASON_RECORD_INVALID, "record.dt_s: must be finite and > 0, got %g",
                    rec->dt_s);

@@ -87,6 +87,45 @@ void tsd_sink_release(tsd_server *srv, tsd_sink *sink) {
   sink->route = NULL;
 }
 
+static bool match_counts(const tsd_sink *sink, uint32_t total[2], uint32_t current[2]) {
+  dds_entity_t w[2] = {sink->wr_cmd, sink->wr_force};
+  for (int i = 0; i < 2; i++) {
+    dds_publication_matched_status_t st;
+    if (dds_get_publication_matched_status(w[i], &st) < 0)
+      return false;
+    total[i] = st.total_count;
+    current[i] = st.current_count;
+  }
+  return true;
+}
+
+bool tsd_sink_reaches(tsd_server *srv, const tsd_sink *sink, dds_instance_handle_t requester) {
+  tsd_route *rt = sink->route;
+  uint32_t total[2], current[2];
+  bool counted = rt && match_counts(sink, total, current);
+  if (counted) {
+    pthread_mutex_lock(&srv->routes_lock);
+    bool same = rt->reached == requester && memcmp(total, rt->reached_total, sizeof total) == 0 &&
+                memcmp(current, rt->reached_current, sizeof current) == 0;
+    pthread_mutex_unlock(&srv->routes_lock);
+    if (same)
+      return true;
+  }
+  if (tsw_writer_reaches_publisher(sink->wr_cmd, srv->rd_request, requester) != 1 ||
+      tsw_writer_reaches_publisher(sink->wr_force, srv->rd_request, requester) != 1)
+    return false;
+  /* Counts taken before the walk: a match that came in between only
+   * makes the next check walk again. */
+  if (counted) {
+    pthread_mutex_lock(&srv->routes_lock);
+    rt->reached = requester;
+    memcpy(rt->reached_total, total, sizeof total);
+    memcpy(rt->reached_current, current, sizeof current);
+    pthread_mutex_unlock(&srv->routes_lock);
+  }
+  return true;
+}
+
 void tsd_routes_gc(tsd_server *srv) {
   const double idle_s = 5.0;
   double now = tsd_now_s();

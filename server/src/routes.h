@@ -13,6 +13,11 @@ struct tsd_route {
   char partition[TSD_ID_MAX];
   dds_entity_t pub, wr_cmd, wr_force;
   int users;         /* requests using it now */
+  /* The last requester these writers were seen to reach, and the match
+   * counts then (guarded by routes_lock): unchanged counts mean the same
+   * readers, so the check need not walk them again. */
+  dds_instance_handle_t reached;
+  uint32_t reached_total[2], reached_current[2];
   double idle_since; /* monotonic s, when users dropped to 0 */
   struct tsd_route *next;
 };
@@ -26,6 +31,12 @@ const char *tsd_reply_partition_problem(const char *partition);
 dds_return_t tsd_sink_acquire(tsd_server *srv, const tsd_request *r, bool per_client,
                               tsd_sink *sink);
 void tsd_sink_release(tsd_server *srv, tsd_sink *sink);
+
+/* Whether both writers of the sink have matched a reader of the
+ * participant that wrote the request (publication handle `requester`, as
+ * srv->rd_request sees it): tsw_writer_reaches_publisher on both, answered
+ * from the route's memory while its writers' matches have not changed. */
+bool tsd_sink_reaches(tsd_server *srv, const tsd_sink *sink, dds_instance_handle_t requester);
 
 /* Deletes routes unused for a while whose client has gone. */
 void tsd_routes_gc(tsd_server *srv);

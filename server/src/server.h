@@ -32,6 +32,7 @@ typedef struct tsd_request {
   bool server_ramp;    /* the server gave it its default ramp */
   tsk_summary summary; /* of the validation pass */
   dds_instance_handle_t requester; /* publication handle of the client's writer */
+  double received_s;               /* monotonic, when the dispatcher took it */
   uint32_t status_seq;             /* guarded by tsd_server.status_lock */
   bool abort_requested;            /* guarded by tsd_server.lock */
   struct tsd_request *next;        /* queue link */
@@ -71,6 +72,7 @@ typedef struct tsd_server {
 
   pthread_mutex_t lock;
   pthread_cond_t cond; /* queues changed, abort, shutdown */
+  pthread_cond_t predict_cond; /* predict_q changed, shutdown: one worker per request */
   bool stopping;
   tsd_queue predict_q;  /* predictions waiting for a worker */
   tsd_queue validate_q; /* runs waiting for their prediction pass */
@@ -80,6 +82,8 @@ typedef struct tsd_server {
   tsd_request *live_predicts[64]; /* being delivered, for abort-by-id */
   tsd_bench bench;
   size_t cache_free_bytes; /* what predictions may still keep (cache_mb) */
+  struct tsd_region *cache_pool; /* kept-prediction memory not in use (cache.h) */
+  struct tsd_pass_pool *pass_pool; /* pass helper threads (pass.h) */
   tsd_idset ids; /* request ids seen (duplicates); main thread only */
 
   pthread_mutex_t status_lock; /* status_seq and the terminal-instance ring */
@@ -106,7 +110,9 @@ bool tsd_queue_remove(tsd_queue *q, tsd_request *r);
 tsd_request *tsd_request_new(void);
 void tsd_request_free(tsd_request *r);
 
-/* Waits on srv->cond for at most timeout_s (caller holds srv->lock). */
+/* Waits on srv->cond (predict workers: srv->predict_cond) for at most
+ * timeout_s (caller holds srv->lock). */
 void tsd_cond_wait_s(tsd_server *srv, double timeout_s);
+void tsd_cond_wait_predict_s(tsd_server *srv, double timeout_s);
 
 #endif

@@ -180,33 +180,15 @@ void tsd_describe_violations(const tsk_summary *s, char *buf, size_t size) {
   }
 }
 
-int tsd_prediction_pass(const tsd_server *srv, tsd_request *r, tsd_verdict *v) {
-  return tsd_prediction_pass_keep(srv, r, v, NULL);
-}
-
-int tsd_prediction_pass_keep(const tsd_server *srv, tsd_request *r, tsd_verdict *v,
-                             tsk_sample *keep) {
-  enum { CHUNK = 1024 };
-  tsk_sample *buf = keep ? NULL : malloc(CHUNK * sizeof *buf);
-  if (!keep && !buf)
-    return reject(v, trishake_REASON_INTERNAL, "out of memory");
-  tsk_summary_init(&r->summary);
-  tsk_diag diag = {{0}};
-  int rc = TSK_OK;
-  for (uint64_t k = 0; k < r->n_samples && rc == TSK_OK; k += CHUNK) {
-    size_t count = (size_t)(r->n_samples - k < CHUNK ? r->n_samples - k : CHUNK);
-    rc = tsk_predict_block(&srv->model, &r->profile, r->rate_hz, k, count, keep ? keep + k : buf,
-                           &r->summary, &diag);
-  }
-  free(buf);
+int tsd_pass_verdict(tsd_request *r, int rc, const tsk_diag *diag, tsd_verdict *v) {
   v->reason = trishake_REASON_NONE;
   v->message[0] = 0;
   if (rc == TSK_EWORKSPACE)
-    return reject(v, trishake_REASON_OUT_OF_WORKSPACE, "%s", diag.msg);
+    return reject(v, trishake_REASON_OUT_OF_WORKSPACE, "%s", diag->msg);
   if (rc == TSK_ESINGULAR)
-    return reject(v, trishake_REASON_SINGULARITY, "%s", diag.msg);
+    return reject(v, trishake_REASON_SINGULARITY, "%s", diag->msg);
   if (rc < 0)
-    return reject(v, trishake_REASON_INVALID_FIELD, "%s", diag.msg);
+    return reject(v, trishake_REASON_INVALID_FIELD, "%s", diag->msg);
   if (r->summary.n_violated > 0) {
     tsd_describe_violations(&r->summary, v->message, sizeof v->message);
     if (r->mode == trishake_MODE_RUN) {
@@ -215,4 +197,21 @@ int tsd_prediction_pass_keep(const tsd_server *srv, tsd_request *r, tsd_verdict 
     }
   }
   return 0;
+}
+
+int tsd_prediction_pass(const tsd_server *srv, tsd_request *r, tsd_verdict *v) {
+  enum { CHUNK = 1024 };
+  tsk_sample *buf = malloc(CHUNK * sizeof *buf);
+  if (!buf)
+    return reject(v, trishake_REASON_INTERNAL, "out of memory");
+  tsk_summary_init(&r->summary);
+  tsk_diag diag = {{0}};
+  int rc = TSK_OK;
+  for (uint64_t k = 0; k < r->n_samples && rc == TSK_OK; k += CHUNK) {
+    size_t count = (size_t)(r->n_samples - k < CHUNK ? r->n_samples - k : CHUNK);
+    rc = tsk_predict_block(&srv->model, &r->profile, r->rate_hz, k, count, buf, &r->summary,
+                           &diag);
+  }
+  free(buf);
+  return tsd_pass_verdict(r, rc, &diag, v);
 }

@@ -25,11 +25,10 @@ int tsd_validate_fields(const tsd_server *srv, const trishake_ProfileRequest *rq
  * ahead, -1 to reject (v filled). */
 int tsd_prediction_pass(const tsd_server *srv, tsd_request *r, tsd_verdict *v);
 
-/* As tsd_prediction_pass, keeping every sample in keep[0 .. n_samples-1]
- * (caller memory, NULL: none kept) so that delivery need not compute them
- * twice. */
-int tsd_prediction_pass_keep(const tsd_server *srv, tsd_request *r, tsd_verdict *v,
-                             tsk_sample *keep);
+/* The verdict of a pass that ended with model code rc (diag: its
+ * message) and filled r->summary: the rules of tsd_prediction_pass.
+ * Returns 0 to go ahead, -1 to reject (v filled). */
+int tsd_pass_verdict(tsd_request *r, int rc, const tsk_diag *diag, tsd_verdict *v);
 
 /* All violations of s as "; "-separated descriptions into buf. */
 void tsd_describe_violations(const tsk_summary *s, char *buf, size_t size);

@@ -14,6 +14,7 @@ PIDS=""
 DPID=""
 
 cleanup() {
+  set +e # best effort: a process that already exited is no error
   for p in $PIDS; do kill -CONT "$p" 2>/dev/null; kill -TERM "$p" 2>/dev/null; done
   # Bounded: give them a second, then kill what is left.
   i=0

@@ -29,7 +29,7 @@ if(TRISHAKE_DDS)
   target_link_libraries(replay_check PRIVATE PkgConfig::JANSSON)
   set_target_properties(replay_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   find_program(TRISHAKE_SH sh REQUIRED)
-  foreach(t replay_campaign replay_failures)
+  foreach(t replay_campaign replay_failures record_sizes)
     add_test(NAME rcli_${t} COMMAND ${TRISHAKE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
     set_tests_properties(rcli_${t} PROPERTIES
       TIMEOUT 300

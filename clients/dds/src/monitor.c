@@ -6,6 +6,10 @@
 
 enum { TAKE_MAX = 32 };
 
+bool tsdc_bench_matches(const char *pattern, const char *bench_id) {
+  return strcmp(pattern, TSDC_ANY_BENCH) == 0 || strcmp(pattern, bench_id) == 0;
+}
+
 static void drain(tsdc_session *s, dds_entity_t rd, int kind, const tsdc_monitor_callbacks *cb) {
   void *samples[TAKE_MAX] = {NULL};
   dds_sample_info_t infos[TAKE_MAX];
@@ -18,15 +22,15 @@ static void drain(tsdc_session *s, dds_entity_t rd, int kind, const tsdc_monitor
         continue;
       if (kind == 0) {
         const trishake_BenchState *st = samples[i];
-        if (strcmp(st->bench_id, s->bench_id) == 0 && cb->state)
+        if (tsdc_bench_matches(s->bench_id, st->bench_id) && cb->state)
           cb->state(cb->ctx, st);
       } else if (kind == 1) {
         const trishake_RequestStatus *st = samples[i];
-        if (strcmp(st->bench_id, s->bench_id) == 0 && cb->status)
+        if (tsdc_bench_matches(s->bench_id, st->bench_id) && cb->status)
           cb->status(cb->ctx, st);
       } else {
         const trishake_ServerInfo *w = samples[i];
-        if (strcmp(w->bench_id, s->bench_id) == 0 && cb->info) {
+        if (tsdc_bench_matches(s->bench_id, w->bench_id) && cb->info) {
           tsdc_server_info info;
           tsdc_server_info_from_wire(w, &info);
           cb->info(cb->ctx, &info);
@@ -71,4 +75,32 @@ tsdc_outcome tsdc_monitor(tsdc_session *s, double duration_s, const volatile sig
   if (ws > 0)
     dds_delete(ws);
   return out;
+}
+
+int tsdc_bench_modes(tsdc_session *s, double wait_s, int n, const char *const *bench_ids,
+                     int *modes) {
+  for (int i = 0; i < n; i++)
+    modes[i] = -1;
+  if (!s->rd_state)
+    return 0;
+  int known = 0;
+  double deadline = tsdc_now_s() + wait_s;
+  for (;;) {
+    void *samples[TAKE_MAX] = {NULL};
+    dds_sample_info_t infos[TAKE_MAX];
+    dds_return_t got = dds_read(s->rd_state, samples, infos, TAKE_MAX, TAKE_MAX);
+    for (dds_return_t k = 0; k < got; k++) {
+      const trishake_BenchState *st = samples[k];
+      for (int i = 0; infos[k].valid_data && i < n; i++)
+        if (modes[i] < 0 && strcmp(st->bench_id, bench_ids[i]) == 0) {
+          modes[i] = (int)st->mode;
+          known++;
+        }
+    }
+    if (got > 0)
+      dds_return_loan(s->rd_state, samples, got);
+    if (known == n || tsdc_now_s() > deadline)
+      return known;
+    dds_sleepfor(DDS_MSECS(10));
+  }
 }

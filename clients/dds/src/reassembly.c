@@ -8,6 +8,7 @@ struct tsdc_pending {
   uint32_t seq, count;
   bool have_cmd, have_force, last;
   tsk_sample *rows;
+  size_t rows_cap; /* samples rows has room for */
   tsdc_pending *next;
 };
 
@@ -16,34 +17,92 @@ void tsdc_reassembly_init(tsdc_reassembly *r, double rate_hz) {
   r->rate_hz = rate_hz;
 }
 
+static void pending_free(tsdc_pending *p) {
+  free(p->rows);
+  free(p);
+}
+
 void tsdc_reassembly_fini(tsdc_reassembly *r) {
   while (r->head) {
     tsdc_pending *p = r->head;
     r->head = p->next;
-    free(p->rows);
-    free(p);
+    pending_free(p);
   }
+  while (r->spare) {
+    tsdc_pending *p = r->spare;
+    r->spare = p->next;
+    pending_free(p);
+  }
+  r->tail = NULL;
+  r->n_spare = 0;
 }
 
-static tsdc_pending *slot(tsdc_reassembly *r, const trishake_BlockHeader *h) {
-  tsdc_pending **pp = &r->head;
-  while (*pp && (*pp)->seq < h->block_seq)
-    pp = &(*pp)->next;
-  if (*pp && (*pp)->seq == h->block_seq)
-    return (*pp)->count == h->count ? *pp : NULL;
-  tsdc_pending *p = calloc(1, sizeof *p);
-  if (!p)
-    return NULL;
-  p->rows = calloc(h->count ? h->count : 1, sizeof *p->rows);
-  if (!p->rows) {
-    free(p);
+/* A slot for `count` rows: a recycled one when one is big enough (no
+ * allocation, no zeroing: command and force unpack write every field of
+ * every row before the block is handed on). */
+static tsdc_pending *slot_new(tsdc_reassembly *r, uint32_t count) {
+  size_t need = count ? count : 1;
+  tsdc_pending *p = r->spare;
+  if (p) {
+    r->spare = p->next;
+    r->n_spare--;
+  } else if (!(p = calloc(1, sizeof *p))) {
     return NULL;
   }
+  if (p->rows_cap < need) {
+    free(p->rows);
+    p->rows_cap = 0;
+    if (!(p->rows = malloc(need * sizeof *p->rows))) {
+      free(p);
+      return NULL;
+    }
+    p->rows_cap = need;
+  }
+  p->next = NULL;
+  p->have_cmd = p->have_force = false;
+  return p;
+}
+
+/* Keeps a few emptied slots for the next blocks. */
+static void slot_recycle(tsdc_reassembly *r, tsdc_pending *p) {
+  enum { SPARE_MAX = 8 };
+  if (r->n_spare >= SPARE_MAX) {
+    pending_free(p);
+    return;
+  }
+  p->next = r->spare;
+  r->spare = p;
+  r->n_spare++;
+}
+
+/* The pending block with this header's seq, created when new. Each stream
+ * arrives in order, so the block is the head (the stream behind) or
+ * after the tail (the stream ahead): O(1); a walk only otherwise. */
+static tsdc_pending *slot(tsdc_reassembly *r, const trishake_BlockHeader *h) {
+  tsdc_pending *p = NULL;
+  if (r->head && r->head->seq == h->block_seq)
+    p = r->head;
+  else if (r->tail && r->tail->seq == h->block_seq)
+    p = r->tail;
+  if (p)
+    return p->count == h->count ? p : NULL;
+  tsdc_pending **pp = &r->head;
+  if (r->tail && r->tail->seq < h->block_seq)
+    pp = &r->tail->next;
+  else
+    while (*pp && (*pp)->seq < h->block_seq)
+      pp = &(*pp)->next;
+  if (*pp && (*pp)->seq == h->block_seq)
+    return (*pp)->count == h->count ? *pp : NULL;
+  if (!(p = slot_new(r, h->count)))
+    return NULL;
   p->seq = h->block_seq;
   p->count = h->count;
   p->last = h->last;
   p->next = *pp;
   *pp = p;
+  if (!p->next)
+    r->tail = p;
   return p;
 }
 
@@ -52,13 +111,14 @@ static int emit(tsdc_reassembly *r, const tsdc_callbacks *cb) {
   while (r->head && r->head->seq == r->next_emit && r->head->have_cmd && r->head->have_force) {
     tsdc_pending *p = r->head;
     r->head = p->next;
+    if (!r->head)
+      r->tail = NULL;
     int rc = cb && cb->rows ? cb->rows(cb->ctx, p->rows, p->count) : 0;
     r->samples += p->count;
     r->next_emit++;
     if (p->last)
       r->complete = true;
-    free(p->rows);
-    free(p);
+    slot_recycle(r, p);
     if (rc != 0) {
       snprintf(r->error, sizeof r->error, "writing the results failed");
       return -1;

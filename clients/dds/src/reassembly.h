@@ -12,7 +12,9 @@ typedef struct tsdc_reassembly {
   double rate_hz;
   uint32_t next_cmd, next_force; /* next block_seq expected on each stream */
   uint32_t next_emit;
-  tsdc_pending *head;            /* blocks with one part so far, by seq */
+  tsdc_pending *head, *tail;     /* blocks with one part so far, by seq */
+  tsdc_pending *spare;           /* emptied slots kept for reuse */
+  unsigned n_spare;
   bool last_seen, complete;      /* the last block was emitted */
   uint64_t samples;
   char error[256];               /* set once a gap or bad block was seen */

@@ -1,10 +1,33 @@
 /* A client's participant and its endpoints. */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "internal.h"
+
+/* Receiving a prediction, Cyclone allocates a buffer per block (up to
+ * ~480 KB) and frees it once the block is taken. With glibc's defaults
+ * (such buffers mapped and unmapped one by one, the heap top given back
+ * above 128 KB) every block's pages are faulted in afresh: measured on the
+ * test VM, 78-118 ms of client CPU per 600 000-sample prediction, 29-32 ms
+ * with these thresholds. Freed memory then stays in the process for reuse,
+ * bounded by the peak in use. Raised once per process, never lowered, and
+ * left alone when the user tunes glibc's malloc (GLIBC_TUNABLES, MALLOC_*). */
+static void malloc_policy(void) {
+#ifdef __GLIBC__
+  const char *t = getenv("GLIBC_TUNABLES");
+  if ((t && strstr(t, "glibc.malloc.")) || getenv("MALLOC_TRIM_THRESHOLD_") ||
+      getenv("MALLOC_MMAP_THRESHOLD_"))
+    return;
+  (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  (void)mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
 
 double tsdc_now_s(void) {
   struct timespec ts;
@@ -74,6 +97,8 @@ int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
   snprintf(s->client_name, sizeof s->client_name, "trishake-%s@%s:%ld", client_kind, host,
            (long)getpid());
   if (use & TSDC_USE_SUBMIT) {
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    (void)pthread_once(&once, malloc_policy);
     char id[96];
     tsdc_make_id(s, id, sizeof id);
     snprintf(s->reply_partition, sizeof s->reply_partition, "%s%s", TSW_REPLY_PARTITION_PREFIX,
@@ -130,6 +155,7 @@ void tsdc_server_info_from_wire(const trishake_ServerInfo *w, tsdc_server_info *
   o->block_size = w->block_size;
   o->queue_max = w->queue_max;
   o->max_harmonics = w->max_harmonics;
+  o->robot = w->robot;
   o->limits.stroke_half_m = w->robot.limits.stroke_half_m;
   o->limits.force_peak_N = w->robot.limits.force_peak_N;
   o->limits.speed_max_mps = w->robot.limits.speed_max_mps;

@@ -24,14 +24,16 @@ static bool terminal(trishake_RequestState st) {
          st == trishake_REQ_FAILED;
 }
 
-static bool ours(const collect *c, const char *request_id) {
-  return strcmp(request_id, c->request_id) == 0;
+/* Ids are unique per bench only (two benches may each run "test-1"): every
+ * topic is keyed by (bench_id, request_id), so both must match. */
+static bool ours(const collect *c, const char *bench_id, const char *request_id) {
+  return strcmp(request_id, c->request_id) == 0 && strcmp(bench_id, c->s->bench_id) == 0;
 }
 
 static void on_status(collect *c, const trishake_RequestStatus *st) {
   /* A duplicate id from someone else is answered on the same instance:
    * client_name tells whose it is. */
-  if (!ours(c, st->request_id) || strcmp(st->client_name, c->s->client_name) != 0)
+  if (!ours(c, st->bench_id, st->request_id) || strcmp(st->client_name, c->s->client_name) != 0)
     return;
   if (st->status_seq <= c->last_seq && !(st->state == trishake_REQ_REJECTED))
     return; /* already seen (a durable copy) */
@@ -53,41 +55,60 @@ static void on_status(collect *c, const trishake_RequestStatus *st) {
   }
 }
 
-/* Takes everything available on one reader; returns -1 on a data error. */
-static int drain(collect *c, dds_entity_t rd, tsw_topic t) {
+/* Takes at most TAKE_MAX samples from one reader into the collection.
+ * Returns how many it took (>= 0) or -1 on a data error. */
+static int take_batch(collect *c, dds_entity_t rd, tsw_topic t) {
   void *samples[TAKE_MAX] = {NULL};
   dds_sample_info_t infos[TAKE_MAX];
   int status = 0;
-  for (;;) {
-    dds_return_t n = dds_take(rd, samples, infos, TAKE_MAX, TAKE_MAX);
-    if (n <= 0)
-      break;
-    double now = tsdc_now_s();
-    for (dds_return_t i = 0; i < n && status == 0; i++) {
-      if (!infos[i].valid_data)
+  dds_return_t n = dds_take(rd, samples, infos, TAKE_MAX, TAKE_MAX);
+  if (n <= 0)
+    return 0;
+  double now = tsdc_now_s();
+  for (dds_return_t i = 0; i < n && status == 0; i++) {
+    if (!infos[i].valid_data)
+      continue;
+    if (t == TSW_STATUS) {
+      on_status(c, samples[i]);
+    } else if (t == TSW_COMMAND) {
+      const trishake_CommandBlock *b = samples[i];
+      if (!ours(c, b->bench_id, b->request_id))
         continue;
-      if (t == TSW_STATUS) {
-        on_status(c, samples[i]);
-      } else if (t == TSW_COMMAND) {
-        const trishake_CommandBlock *b = samples[i];
-        if (!ours(c, b->request_id))
-          continue;
-        if (c->res->first_block_s == 0)
-          c->res->first_block_s = now;
-        if (c->cb && c->cb->block)
-          c->cb->block(c->cb->ctx, b->hdr.block_seq, b->hdr.first_sample, b->hdr.count, now);
-        status = tsdc_reassembly_command(&c->ra, b, c->cb);
-      } else {
-        const trishake_ForceBlock *b = samples[i];
-        if (ours(c, b->request_id))
-          status = tsdc_reassembly_force(&c->ra, b, c->cb);
-      }
+      if (c->res->first_block_s == 0)
+        c->res->first_block_s = now;
+      if (c->cb && c->cb->block)
+        c->cb->block(c->cb->ctx, b->hdr.block_seq, b->hdr.first_sample, b->hdr.count, now);
+      status = tsdc_reassembly_command(&c->ra, b, c->cb);
+    } else {
+      const trishake_ForceBlock *b = samples[i];
+      if (ours(c, b->bench_id, b->request_id))
+        status = tsdc_reassembly_force(&c->ra, b, c->cb);
     }
-    dds_return_loan(rd, samples, n);
-    if (status != 0)
-      return -1;
   }
-  return 0;
+  dds_return_loan(rd, samples, n);
+  return status != 0 ? -1 : (int)n;
+}
+
+/* Takes everything available: statuses first, then the two block streams
+ * in turns, a batch of each, so that neither runs far ahead of the other
+ * (the blocks of the stream ahead wait in the reassembly until their other
+ * half comes). Returns -1 on a data error. */
+static int drain(collect *c) {
+  int n;
+  while ((n = take_batch(c, c->s->rd_status, TSW_STATUS)) > 0)
+    ;
+  if (n < 0)
+    return -1;
+  for (;;) {
+    int nc = take_batch(c, c->s->rd_cmd, TSW_COMMAND);
+    if (nc < 0)
+      return -1;
+    int nf = take_batch(c, c->s->rd_force, TSW_FORCE);
+    if (nf < 0)
+      return -1;
+    if (nc == 0 && nf == 0)
+      return 0;
+  }
 }
 
 static void fill_request(tsdc_session *s, const tsdc_submit_opts *o, const char *id,
@@ -130,8 +151,7 @@ static tsdc_outcome wait_done(collect *c, dds_entity_t ws, double deadline, char
       tsdc_fail(err, err_size, "waitset: %s", dds_strretcode(n));
       return TSDC_ERROR;
     }
-    if (drain(c, c->s->rd_status, TSW_STATUS) < 0 || drain(c, c->s->rd_cmd, TSW_COMMAND) < 0 ||
-        drain(c, c->s->rd_force, TSW_FORCE) < 0) {
+    if (drain(c) < 0) {
       tsdc_fail(err, err_size, "%s", c->ra.error);
       return TSDC_ERROR;
     }
@@ -156,8 +176,7 @@ static tsdc_outcome wait_done(collect *c, dds_entity_t ws, double deadline, char
       next_alive_check = now + 0.5;
       if (tsdc_matched(c->s->rd_status, false) == 0) {
         /* Gone: what it sent before going may still be in our readers. */
-        if (drain(c, c->s->rd_status, TSW_STATUS) == 0 && drain(c, c->s->rd_cmd, TSW_COMMAND) == 0 &&
-            drain(c, c->s->rd_force, TSW_FORCE) == 0 && c->final) {
+        if (drain(c) == 0 && c->final) {
           if (c->res->state != trishake_REQ_DONE)
             return TSDC_ABORTED; /* it said so before it went */
           if (c->ra.complete)

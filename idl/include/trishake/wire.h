@@ -47,6 +47,11 @@ dds_return_t tsw_topics_create(dds_entity_t pp, dds_entity_t topics[TSW_NTOPICS]
  * this many blocks deep. See server/README.md "QoS". */
 enum { TSW_RESULT_DEPTH = 512, TSW_STATUS_DEPTH = 32 };
 
+/* Results (CommandBlock, ForceBlock) readers hold at most this many blocks
+ * not yet taken; more wait in the writer (flow control by the rate the
+ * client takes them, see server/README.md "QoS"). */
+enum { TSW_READER_BLOCKS = 16 };
+
 /* Partition prefix of a client's own reply partition. */
 #define TSW_REPLY_PARTITION_PREFIX "trishake.reply."
 
@@ -119,7 +124,7 @@ void tsw_force_unpack(const trishake_ForceBlock *force, tsk_sample *out);
 
 /* Summary (wire) from a model summary; violations allocated with dds_alloc
  * (freed with the sample). Returns 0 or DDS_RETCODE_OUT_OF_RESOURCES. */
-dds_return_t tsw_summary_fill(trishake_Summary *w, const tsk_summary *s);
+dds_return_t tsw_summary_fill(trishake_RequestSummary *w, const tsk_summary *s);
 
 /* Model quantity <-> wire quantity (same order, checked in convert.c). */
 trishake_Quantity tsw_quantity(tsk_quantity q);

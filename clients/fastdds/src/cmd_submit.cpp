@@ -1,0 +1,203 @@
+// trishake-fastdds submit: a profile to the daemon, its results as the CSV
+// `trishake predict` writes for the same profile.
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "submit.hpp"
+
+namespace tsf {
+
+static const char *const submit_cmd = "submit";
+
+enum { OPT_MODE = OPT_FIRST_FREE, OPT_REQUEST_ID };
+
+static const char submit_help[] =
+    "usage: trishake-fastdds submit [--profile NAME] [--x SPEC]... [--y SPEC]...\n"
+    "                               [--theta SPEC]... [--rate HZ] [--duration S]\n"
+    "                               [--ramp S] [--mode predict|run] [--bench ID]\n"
+    "                               [--domain N] [--timeout S] [--request-id ID]\n"
+    "                               [--out FILE|-]\n"
+    "\n"
+    "`trishake submit` over Fast DDS: sends a profile to the trishake daemon serving\n"
+    "--bench and writes the commands and forces it returns, one CSV row per sample,\n"
+    "exactly as `trishake predict` writes them. --mode predict (default) computes as\n"
+    "fast as this client reads; --mode run drives the bench in real time. On SIGINT\n"
+    "or SIGTERM the request is aborted on the daemon before this program exits.\n"
+    "Participant QoS: the Fast DDS XML profile \"trishake\" (or $TRISHAKE_FASTDDS_PROFILE)\n"
+    "from $FASTRTPS_DEFAULT_PROFILES_FILE, else Fast DDS's defaults.\n"
+    "\n" TSC_PROFILE_HELP "\n"
+    "Other options:\n"
+    "  --mode MODE       predict or run (default predict)\n"
+    TSF_NET_HELP
+    "  --timeout S       give up after S seconds (default: 30 + the duration)\n"
+    "  --request-id ID   use this request id (default: a fresh unique one)\n"
+    "  -o, --out FILE    the CSV (FILE.tmp renamed when complete); '-' = stdout\n"
+    "  -h, --help        this help\n"
+    "\n"
+    "Exit status: 0 done, 1 error (lost data, I/O, DDS), 2 bad input, 3 a predict\n"
+    "broke a limit (written in full), 5 rejected by the server (its reason on\n"
+    "stderr), 6 aborted or failed on the server, 7 timed out or the server was lost.\n";
+
+struct SubmitOptions {
+  tsc_profile_args profile;
+  NetOptions net;
+  trishake::Mode mode = trishake::MODE_PREDICT;
+  std::string request_id; // empty: a fresh one
+  const char *out_path = nullptr;
+};
+
+// One option of submit's own, or a profile option.
+static int submit_option(SubmitOptions *o, int id, const char *arg) {
+  switch (id) {
+  case 'o':
+    o->out_path = arg;
+    return TSC_EXIT_OK;
+  case OPT_MODE:
+    if (std::strcmp(arg, "predict") == 0 || std::strcmp(arg, "run") == 0) {
+      o->mode = arg[0] == 'p' ? trishake::MODE_PREDICT : trishake::MODE_RUN;
+      return TSC_EXIT_OK;
+    }
+    error(submit_cmd, "--mode: must be predict or run, got '%s'", arg);
+    return TSC_EXIT_USAGE;
+  case OPT_REQUEST_ID:
+    if (!arg[0] || std::strlen(arg) >= id_max) {
+      error(submit_cmd, "--request-id: must be 1 to %zu bytes", id_max - 1);
+      return TSC_EXIT_USAGE;
+    }
+    o->request_id = arg;
+    return TSC_EXIT_OK;
+  default: {
+    char err[256];
+    const int st = tsc_profile_opt(&o->profile, id, arg, err, sizeof err);
+    if (st != TSC_EXIT_OK)
+      error(submit_cmd, "%s", err);
+    return st;
+  }
+  }
+}
+
+// Progress on stderr when it is a terminal, as `trishake submit` shows it.
+static Submitter::Progress progress_line() {
+  if (!isatty(STDERR_FILENO))
+    return nullptr;
+  return [](uint64_t samples, const trishake::RequestStatus *st) {
+    (void)std::fprintf(stderr, "\r%s: %" PRIu64 "/%" PRIu64 " samples  %-12s", submit_cmd, samples,
+                       st ? st->samples_total() : uint64_t{0},
+                       st ? state_name(st->state()) + 4 : "SUBMITTED");
+  };
+}
+
+// Says how it ended, as `trishake submit` does; returns the exit status.
+static int report(const Outcome &r, const std::string &request_id, bool progress) {
+  if (progress)
+    (void)std::fputc('\n', stderr);
+  const trishake::RequestStatus *st = r.last_status ? &*r.last_status : nullptr;
+  if (st && st->server_ramp())
+    (void)std::fprintf(stderr, "%s %s: the server applied its default ramp of %g s\n",
+                       program_name, submit_cmd, st->ramp_s());
+  switch (r.exit_status) {
+  case TSC_EXIT_OK:
+  case TSC_EXIT_LIMIT:
+    if (st && !st->message().empty())
+      (void)std::fprintf(stderr, "%s %s: %s: %s\n", program_name, submit_cmd, request_id.c_str(),
+                         st->message().c_str());
+    break;
+  case TSC_EXIT_REJECTED:
+  case TSC_EXIT_ABORTED:
+    if (st && r.message.empty()) {
+      // "REQ_REJECTED" -> "REJECTED", "REASON_LIMIT_FORCE" -> "LIMIT_FORCE"
+      error(submit_cmd, "%s %s (%s): %s", request_id.c_str(), state_name(st->state()) + 4,
+            reason_name(st->reason()) + 7, st->message().c_str());
+      break;
+    }
+    [[fallthrough]];
+  default:
+    error(submit_cmd, "%s: %s", request_id.c_str(), r.message.c_str());
+  }
+  return r.exit_status;
+}
+
+// Connects, submits, follows; commits the CSV only when the answer is
+// complete (an aborted run that ramped down is: its rows are what the bench
+// did, down to rest).
+static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSignal &stop) {
+  const double timeout_s = o.net.timeout_given ? o.net.timeout_s : 30.0 + view.profile.duration_s;
+  const auto t0 = Clock::now();
+  Identity who("fastdds-submit");
+  Session session(o.net.domain_id, who.client_name(), stop);
+  Submitter submitter(session, who);
+  const double connect_s = timeout_s < 10.0 ? timeout_s : 10.0;
+  if (!submitter.connect(o.net.bench_id, deadline_in(connect_s))) {
+    if (stop.requested()) {
+      error(submit_cmd, "interrupted before anything was sent");
+      return TSC_EXIT_ABORTED;
+    }
+    error(submit_cmd, "no server for bench \"%s\" answered within %g s", o.net.bench_id.c_str(),
+          connect_s);
+    return TSC_EXIT_TIMEOUT;
+  }
+  tsc_output out;
+  char err[256];
+  int st = tsc_output_open(&out, o.out_path, err, sizeof err);
+  if (st != TSC_EXIT_OK) {
+    error(submit_cmd, "%s", err);
+    return st;
+  }
+  const std::string id = o.request_id.empty() ? who.next_id() : o.request_id;
+  const trishake::ProfileRequest rq = make_request(view, o.mode, o.net.bench_id, id, who);
+  const Submitter::Progress progress = progress_line();
+  Outcome r;
+  try {
+    r = submitter.run(rq, out.f, timeout_s - seconds_since(t0), progress);
+  } catch (...) {
+    tsc_output_discard(&out);
+    throw;
+  }
+  if (r.exit_status == TSC_EXIT_OK || r.exit_status == TSC_EXIT_LIMIT ||
+      (r.exit_status == TSC_EXIT_ABORTED && r.complete)) {
+    st = tsc_output_commit(&out, err, sizeof err);
+    if (st != TSC_EXIT_OK) {
+      error(submit_cmd, "%s", err);
+      return st;
+    }
+  } else {
+    tsc_output_discard(&out);
+  }
+  return report(r, id, progress != nullptr);
+}
+
+int cmd_submit(int argc, char **argv, StopSignal &stop) {
+  static const struct option opts[] = {
+      TSC_PROFILE_LONG_OPTIONS,
+      TSF_NET_LONG_OPTIONS,
+      {"timeout", required_argument, nullptr, OPT_TIMEOUT},
+      {"mode", required_argument, nullptr, OPT_MODE},
+      {"request-id", required_argument, nullptr, OPT_REQUEST_ID},
+      {"out", required_argument, nullptr, 'o'},
+      {"help", no_argument, nullptr, 'h'},
+      {nullptr, 0, nullptr, 0},
+  };
+  SubmitOptions o;
+  tsc_profile_args_init(&o.profile);
+  const int st = run_command(
+      {submit_cmd, submit_help, opts, ":ho:"}, argc, argv, &o.net,
+      [&](int id, const char *arg) { return submit_option(&o, id, arg); },
+      [&] {
+        tsc_profile_view view;
+        char err[256];
+        const int checked = tsc_profile_args_view(&o.profile, &view, err, sizeof err);
+        if (checked != TSC_EXIT_OK) {
+          error(submit_cmd, "%s", err);
+          return checked;
+        }
+        return exchange(o, view, stop);
+      });
+  tsc_profile_args_free(&o.profile);
+  return st;
+}
+
+} // namespace tsf

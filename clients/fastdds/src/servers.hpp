@@ -1,0 +1,42 @@
+// The daemons on a domain, from their ServerInfo (transient-local: a reader
+// created now gets the description of every daemon already running, and
+// loses it when the daemon unregisters it or goes away).
+#ifndef TSF_SERVERS_HPP
+#define TSF_SERVERS_HPP
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "session.hpp"
+
+namespace tsf {
+
+class Servers {
+public:
+  explicit Servers(Session &s);
+
+  // Takes what arrived; returns true when something changed.
+  bool poll();
+  // The live daemon of `bench_id`, or null.
+  const trishake::ServerInfo *find(const std::string &bench_id) const;
+  const std::map<std::string, trishake::ServerInfo> &all() const { return by_bench_; }
+
+  // Polls until bench_id's daemon is known and `ready()` holds (the
+  // caller's endpoints have matched the daemon's), until the deadline or a
+  // stop. Returns the daemon's description, or null.
+  const trishake::ServerInfo *wait_for(const std::string &bench_id, Clock::time_point deadline,
+                                       const std::function<bool()> &ready);
+
+private:
+  Session &session_;
+  eprosima::fastdds::dds::DataReader *reader_;
+  std::map<std::string, trishake::ServerInfo> by_bench_;
+  // Instance handle -> bench, to forget a daemon whose instance is no
+  // longer alive (a disposal carries no data, only the handle).
+  std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> bench_of_;
+};
+
+} // namespace tsf
+
+#endif

@@ -1,0 +1,337 @@
+/* The parallel prediction pass (see pass.h). A job is cut into chunks of
+ * consecutive samples; the predict worker and any idle helper claim chunks
+ * in increasing order from one atomic counter, each into its own summary,
+ * so that every thread sees its samples in time order. */
+#include "pass.h"
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "trishake/records.h"
+
+enum { MAX_THREADS = 16 };
+
+struct tsd_pass_job {
+  struct tsd_pass_job *next; /* in the pool's open list */
+  const tsk_model *model;
+  const tsk_profile *profile;
+  /* A sampled record's spline (NULL: none): its evaluator belongs to one
+   * thread, so each helper evaluates through one of its own (same spline,
+   * same gain, so the same doubles). */
+  const struct tsr_spline *spline;
+  double gain;
+  double rate_hz;
+  uint64_t n, n_chunks;
+  uint32_t chunk;
+  const tsd_plan *plan;
+  double *packed;
+  atomic_uint_fast64_t next_chunk;
+  atomic_uint_fast64_t fail_chunk; /* lowest chunk that failed, UINT64_MAX: none */
+  uint32_t joined, active;         /* guarded by the pool lock */
+  tsk_summary part[MAX_THREADS];   /* part[0]: the worker's */
+};
+
+struct tsd_pass_pool {
+  pthread_mutex_t lock;
+  pthread_cond_t work, done;
+  bool stopping;
+  struct tsd_pass_job *open; /* jobs helpers may join */
+  uint32_t idle;             /* helpers waiting for work */
+  pthread_t *threads;
+  uint32_t n;
+};
+
+/* ------------------------------------------------------------------ */
+/* Plan and packing                                                     */
+
+void tsd_plan_init(tsd_plan *p, uint64_t n, uint32_t first, uint32_t rest) {
+  p->n = n;
+  p->first = first ? first : 1;
+  p->rest = rest ? rest : p->first;
+}
+
+uint64_t tsd_plan_blocks(const tsd_plan *p) {
+  if (p->n <= p->first)
+    return 1;
+  return 1 + (p->n - p->first + p->rest - 1) / p->rest;
+}
+
+uint64_t tsd_plan_start(const tsd_plan *p, uint64_t b) {
+  return b == 0 ? 0 : p->first + (b - 1) * (uint64_t)p->rest;
+}
+
+uint32_t tsd_plan_count(const tsd_plan *p, uint64_t b) {
+  uint64_t s = tsd_plan_start(p, b), e = s + (b == 0 ? p->first : p->rest);
+  return (uint32_t)((e < p->n ? e : p->n) - s);
+}
+
+/* The block holding sample k. */
+static uint64_t plan_block_of(const tsd_plan *p, uint64_t k) {
+  return k < p->first ? 0 : 1 + (k - p->first) / p->rest;
+}
+
+void tsd_pack_samples(const tsd_plan *plan, double *packed, uint64_t k0, const tsk_sample *s,
+                      size_t count) {
+  size_t i = 0;
+  while (i < count) {
+    uint64_t k = k0 + i, b = plan_block_of(plan, k), start = tsd_plan_start(plan, b);
+    size_t c = tsd_plan_count(plan, b), n3 = 3 * c;
+    double *pose = packed + TSD_PACKED_DOUBLES * start, *rho = pose + n3, *rhodot = rho + n3,
+           *rhoddot = rhodot + n3, *tau = rhoddot + n3;
+    /* The samples of this chunk that fall into block b. */
+    for (size_t o = (size_t)(k - start); o < c && i < count; o++, i++) {
+      const tsk_sample *x = &s[i];
+      for (int j = 0; j < 3; j++) {
+        pose[3 * o + j] = x->p[j];
+        rho[3 * o + j] = x->rho_m[j];
+        rhodot[3 * o + j] = x->rhodot_mps[j];
+        rhoddot[3 * o + j] = x->rhoddot_mps2[j];
+        tau[3 * o + j] = x->tau_N[j];
+      }
+    }
+  }
+}
+
+/* ------------------------------------------------------------------ */
+/* Merging summaries                                                    */
+
+/* Sequentially a peak moves only to a strictly larger value, so among
+ * equal values the earliest time is kept; merged likewise. */
+static void take_max(double v, double t, double *best, double *best_t) {
+  if (v > *best || (v == *best && t < *best_t)) {
+    *best = v;
+    *best_t = t;
+  }
+}
+
+static void take_min(double v, double t, double *best, double *best_t) {
+  if (v < *best || (v == *best && t < *best_t)) {
+    *best = v;
+    *best_t = t;
+  }
+}
+
+/* The order in which tsk_summary_add registers the violations of one
+ * sample: per actuator stroke, speed, force, cos_phi_a; then cond_h. */
+static int registration_order(int q, int j) {
+  return q == TSK_Q_COND_H ? 3 * 4 : j * 4 + q;
+}
+
+/* Merges summary b into a (their samples disjoint), as if every sample of
+ * both had been added to one summary in time order. */
+static void summary_merge(tsk_summary *a, const tsk_summary *b) {
+  a->n_samples += b->n_samples;
+  for (int j = 0; j < 3; j++) {
+    take_max(b->peak_rho_m[j], b->peak_rho_t_s[j], &a->peak_rho_m[j], &a->peak_rho_t_s[j]);
+    take_max(b->peak_rhodot_mps[j], b->peak_rhodot_t_s[j], &a->peak_rhodot_mps[j],
+             &a->peak_rhodot_t_s[j]);
+    take_max(b->peak_tau_N[j], b->peak_tau_t_s[j], &a->peak_tau_N[j], &a->peak_tau_t_s[j]);
+  }
+  take_min(b->min_cos_phi_a, b->min_cos_phi_a_t_s, &a->min_cos_phi_a, &a->min_cos_phi_a_t_s);
+  take_max(b->max_cond_h, b->max_cond_h_t_s, &a->max_cond_h, &a->max_cond_h_t_s);
+  for (int q = 0; q < TSK_NQUANTITIES; q++)
+    for (int j = 0; j < 3; j++)
+      if (b->viol[q][j].present && (!a->viol[q][j].present || b->viol[q][j].t_s < a->viol[q][j].t_s))
+        a->viol[q][j] = b->viol[q][j];
+  a->n_violated = 0;
+  a->first_q = a->first_j = -1;
+  for (int q = 0; q < TSK_NQUANTITIES; q++)
+    for (int j = 0; j < 3; j++) {
+      const tsk_violation *x = &a->viol[q][j];
+      if (!x->present)
+        continue;
+      a->n_violated++;
+      if (a->first_q >= 0) {
+        const tsk_violation *f = &a->viol[a->first_q][a->first_j];
+        if (x->t_s > f->t_s || (x->t_s == f->t_s && registration_order(q, j) >
+                                                        registration_order(a->first_q, a->first_j)))
+          continue;
+      }
+      a->first_q = q;
+      a->first_j = j;
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* The work                                                             */
+
+static void work(struct tsd_pass_job *job, const tsk_profile *profile, uint32_t slot,
+                 tsk_sample *scratch) {
+  tsk_summary *s = &job->part[slot];
+  for (;;) {
+    uint64_t c = atomic_fetch_add(&job->next_chunk, 1);
+    if (c >= job->n_chunks || c > atomic_load(&job->fail_chunk))
+      return;
+    uint64_t k0 = c * job->chunk;
+    size_t count = (size_t)(job->n - k0 < job->chunk ? job->n - k0 : job->chunk);
+    if (tsk_predict_block(job->model, profile, job->rate_hz, k0, count, scratch, s, NULL) < 0) {
+      uint_fast64_t f = atomic_load(&job->fail_chunk);
+      while (c < f && !atomic_compare_exchange_weak(&job->fail_chunk, &f, c))
+        ;
+      return;
+    }
+    if (job->packed)
+      tsd_pack_samples(job->plan, job->packed, k0, scratch, count);
+  }
+}
+
+static void *helper_main(void *arg) {
+  tsd_server *srv = arg;
+  struct tsd_pass_pool *pool = srv->pass_pool;
+  tsk_sample *scratch = malloc(TSD_PASS_CHUNK_MAX * sizeof *scratch);
+  if (!scratch)
+    return NULL;
+  pthread_mutex_lock(&pool->lock);
+  while (!pool->stopping) {
+    struct tsd_pass_job *job = pool->open;
+    while (job && (job->joined >= MAX_THREADS ||
+                   atomic_load(&job->next_chunk) >= job->n_chunks))
+      job = job->next;
+    if (!job) {
+      pool->idle++;
+      pthread_cond_wait(&pool->work, &pool->lock);
+      pool->idle--;
+      continue;
+    }
+    uint32_t slot = job->joined++;
+    job->active++;
+    pthread_mutex_unlock(&pool->lock);
+    tsk_profile own = *job->profile;
+    tsr_evaluator *ev = NULL;
+    if (!job->spline || tsr_evaluator_create(job->spline, &ev, NULL) == TSR_OK) {
+      if (ev) {
+        tsr_evaluator_set_gain(ev, job->gain);
+        own.source = tsr_evaluator_source(ev);
+      }
+      work(job, &own, slot, scratch);
+    } /* else: no memory for an evaluator; the others do the work */
+    tsr_evaluator_free(ev);
+    pthread_mutex_lock(&pool->lock);
+    if (--job->active == 0)
+      pthread_cond_broadcast(&pool->done);
+  }
+  pthread_mutex_unlock(&pool->lock);
+  free(scratch);
+  return NULL;
+}
+
+int tsd_pass_pool_start(tsd_server *srv, uint32_t n) {
+  struct tsd_pass_pool *pool = calloc(1, sizeof *pool);
+  if (!pool)
+    return -1;
+  if (n > MAX_THREADS - 1)
+    n = MAX_THREADS - 1;
+  if (pthread_mutex_init(&pool->lock, NULL) || pthread_cond_init(&pool->work, NULL) ||
+      pthread_cond_init(&pool->done, NULL) || !(pool->threads = calloc(n ? n : 1, sizeof(pthread_t)))) {
+    free(pool);
+    return -1;
+  }
+  srv->pass_pool = pool;
+  for (; pool->n < n; pool->n++)
+    if (pthread_create(&pool->threads[pool->n], NULL, helper_main, srv))
+      return -1;
+  return 0;
+}
+
+void tsd_pass_pool_stop(tsd_server *srv) {
+  struct tsd_pass_pool *pool = srv->pass_pool;
+  if (!pool)
+    return;
+  pthread_mutex_lock(&pool->lock);
+  pool->stopping = true;
+  pthread_cond_broadcast(&pool->work);
+  pthread_mutex_unlock(&pool->lock);
+  for (uint32_t i = 0; i < pool->n; i++)
+    pthread_join(pool->threads[i], NULL);
+  pthread_cond_destroy(&pool->work);
+  pthread_cond_destroy(&pool->done);
+  pthread_mutex_destroy(&pool->lock);
+  free(pool->threads);
+  free(pool);
+  srv->pass_pool = NULL;
+}
+
+/* Chunks small enough that the helpers share even a short pass (and the
+ * worker never waits long for a helper's last chunk), large enough that
+ * claiming one costs nothing. */
+static uint32_t chunk_for(uint64_t n, uint32_t threads) {
+  uint64_t c = n / (8 * (uint64_t)threads);
+  return (uint32_t)(c < 32 ? 32 : c > TSD_PASS_CHUNK_MAX ? TSD_PASS_CHUNK_MAX : c);
+}
+
+int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, double *packed,
+                     tsk_sample *scratch, tsd_verdict *v) {
+  struct tsd_pass_pool *pool = srv->pass_pool;
+  uint32_t helpers = pool ? pool->n : 0;
+  struct tsd_pass_job *job = malloc(sizeof *job);
+  if (!job) {
+    v->reason = trishake_REASON_INTERNAL;
+    snprintf(v->message, sizeof v->message, "out of memory");
+    return -1;
+  }
+  job->next = NULL;
+  job->model = &srv->model;
+  job->profile = &r->profile;
+  job->spline = r->rec_eval ? r->rec_spline : NULL;
+  job->gain = r->rec_eval ? tsr_evaluator_gain(r->rec_eval) : 1.0;
+  job->rate_hz = r->rate_hz;
+  job->n = r->n_samples;
+  job->chunk = chunk_for(job->n, 1 + helpers);
+  job->n_chunks = (job->n + job->chunk - 1) / job->chunk;
+  job->plan = plan;
+  job->packed = packed;
+  atomic_init(&job->next_chunk, 0);
+  atomic_init(&job->fail_chunk, UINT64_MAX);
+  job->joined = 1; /* slot 0: this thread */
+  job->active = 0;
+  for (int i = 0; i < MAX_THREADS; i++)
+    tsk_summary_init(&job->part[i]);
+  bool shared = helpers > 0 && job->n_chunks > 1;
+  if (shared) {
+    pthread_mutex_lock(&pool->lock);
+    job->next = pool->open;
+    pool->open = job;
+    if (pool->idle > 0)
+      pthread_cond_broadcast(&pool->work);
+    pthread_mutex_unlock(&pool->lock);
+  }
+  work(job, &r->profile, 0, scratch);
+  uint32_t parts = 1;
+  if (shared) {
+    pthread_mutex_lock(&pool->lock);
+    for (struct tsd_pass_job **pp = &pool->open; *pp; pp = &(*pp)->next)
+      if (*pp == job) {
+        *pp = job->next;
+        break;
+      }
+    while (job->active > 0)
+      pthread_cond_wait(&pool->done, &pool->lock);
+    parts = job->joined;
+    pthread_mutex_unlock(&pool->lock);
+  }
+  uint64_t fail = atomic_load(&job->fail_chunk);
+  int rc = TSK_OK;
+  tsk_diag diag = {{0}};
+  if (fail == UINT64_MAX) {
+    r->summary = job->part[0];
+    for (uint32_t i = 1; i < parts; i++)
+      summary_merge(&r->summary, &job->part[i]);
+  } else {
+    /* Rejected: the summary and message of the sequential pass, which
+     * stops at the first failing sample. Every chunk before `fail`
+     * passed, so the failure is in it. */
+    tsk_summary_init(&r->summary);
+    uint64_t end = (fail + 1) * job->chunk;
+    if (end > job->n)
+      end = job->n;
+    for (uint64_t k = 0; k < end && rc == TSK_OK; k += TSD_PASS_CHUNK_MAX) {
+      size_t count = (size_t)(end - k < TSD_PASS_CHUNK_MAX ? end - k : TSD_PASS_CHUNK_MAX);
+      rc = tsk_predict_block(&srv->model, &r->profile, r->rate_hz, k, count, scratch, &r->summary,
+                             &diag);
+    }
+  }
+  free(job);
+  return tsd_pass_verdict(r, rc, &diag, v);
+}

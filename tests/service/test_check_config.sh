@@ -1,0 +1,59 @@
+#!/bin/sh
+# trishaked --check-config FILE: a good config (with its robot file and a
+# flag) is ok, exit 0; an unknown key, a bad robot file, a missing file and
+# a bad flag are each refused with exit 2 and a message naming the file and
+# key. Nothing touches DDS (no participant is created), so it returns at
+# once.
+set -eu
+: "${TRISHAKE_BIN:?}" "${TRISHAKE_SOURCE:?}"
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/trishake-check.XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# check WANT_STATUS PATTERN ARGS...: runs --check-config, bounded.
+check() {
+  want=$1; pattern=$2; shift 2
+  set +e
+  timeout 10 "$TRISHAKE_BIN/trishaked" "$@" >"$WORK/out" 2>"$WORK/err"
+  got=$?
+  set -e
+  [ "$got" = "$want" ] || fail "trishaked $*: exit $got, expected $want: $(cat "$WORK/err")"
+  cat "$WORK/out" "$WORK/err" | grep -q -- "$pattern" ||
+    fail "trishaked $*: no \"$pattern\" in: $(cat "$WORK/out" "$WORK/err")"
+  echo "ok: trishaked $* -> $got"
+}
+
+ROBOT=$TRISHAKE_SOURCE/io/robots/paper-3prr.json
+printf '{"bench_id": "table-A", "block_size": 100, "robot_file": "%s",\n "limits": {"force_peak_N": 200}}\n' \
+  "$ROBOT" >"$WORK/good.json"
+check 0 "^trishaked: configuration $WORK/good.json is ok\$" --check-config "$WORK/good.json"
+check 0 "is ok" --check-config "$WORK/good.json" --bench table-B --domain 7
+# The shipped default config is good too (its robot file is the installed
+# one: point it at the source tree's copy).
+sed "s|\"robot_file\": *\"[^\"]*\"|\"robot_file\": \"$ROBOT\"|" \
+  "$TRISHAKE_SOURCE/server/etc/trishaked.json.in" >"$WORK/default.json"
+check 0 "is ok" --check-config "$WORK/default.json"
+
+printf '{"block_size": 100, "blok_size": 3}\n' >"$WORK/badkey.json"
+check 2 "$WORK/badkey.json: blok_size: unknown key" --check-config "$WORK/badkey.json"
+printf '{"limits": {"force_peak": 3}}\n' >"$WORK/badlimit.json"
+check 2 "$WORK/badlimit.json: limits.*force_peak" --check-config "$WORK/badlimit.json"
+printf '{"block_size": 0}\n' >"$WORK/range.json"
+check 2 "block_size" --check-config "$WORK/range.json"
+
+# A robot file with an unknown key, one with an impossible geometry.
+sed 's/"link_mass_kg"/"link_mas_kg"/' "$ROBOT" >"$WORK/robot-key.json"
+printf '{"robot_file": "%s"}\n' "$WORK/robot-key.json" >"$WORK/cfg-robot-key.json"
+check 2 "$WORK/robot-key.json: link_mas_kg" --check-config "$WORK/cfg-robot-key.json"
+sed 's/"link_length_m": [0-9.]*/"link_length_m": 0.01/' "$ROBOT" >"$WORK/robot-geom.json"
+printf '{"robot_file": "%s"}\n' "$WORK/robot-geom.json" >"$WORK/cfg-robot-geom.json"
+check 2 "robot" --check-config "$WORK/cfg-robot-geom.json"
+printf '{"robot_file": "%s/none.json"}\n' "$WORK" >"$WORK/cfg-robot-missing.json"
+check 2 "$WORK/none.json" --check-config "$WORK/cfg-robot-missing.json"
+
+check 2 "$WORK/missing.json" --check-config "$WORK/missing.json"
+printf '{"block_size": ' >"$WORK/trunc.json"
+check 2 "$WORK/trunc.json" --check-config "$WORK/trunc.json"
+check 2 "block-size" --check-config "$WORK/good.json" --block-size 0
+check 2 "needs one file" --check-config
+check 0 "--check-config" --help
