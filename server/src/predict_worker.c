@@ -157,16 +157,25 @@ static void deliver(tsd_server *srv, tsd_request *r, worker *w, const tsd_sink *
   }
   double t_end = tsd_now_s();
   finish(srv, r, v, k, vd->message);
+  if (sink->route && (v == GO_ON || v == STOP_ABORT) && k > 0) {
+    /* Done with this request's instance (one per request) on the client's
+     * own writers: unregistered, so that neither they nor the client's
+     * readers keep one per past request. After the final status, so it
+     * costs the client nothing; not for a client that stopped taking data
+     * (the unregistration would wait for it) nor at shutdown. */
+    (void)dds_unregister_instance(sink->wr_cmd, &buf->cmd);
+    (void)dds_unregister_instance(sink->wr_force, &buf->force);
+  }
   tsd_logf(&srv->log, TSD_DEBUG,
-           "predict %s: %llu samples, %llu blocks%s; pass %.0f us, match %.0f us, first block "
-           "written %.0f us after the request arrived (its writes %.0f us); delivery %.1f ms, "
-           "%u writes %.1f ms, %u waited > 1 ms (max %.1f ms), %u timeouts TMPABS %.6f",
+           "predict %s: %llu samples, %llu blocks%s; pass %.0f us, queue and match %.0f us, first "
+           "block written %.0f us after the request arrived (its writes %.0f us); delivery %.1f ms, "
+           "%u writes %.1f ms, %u waited > 1 ms (max %.1f ms), %u timeouts",
            r->request_id, (unsigned long long)r->n_samples, (unsigned long long)n_blocks,
            packed ? "" : " (not kept: computed twice)", 1e6 * t_pass_s,
            1e6 * (t_matched - r->received_s - t_pass_s), 1e6 * (t_first - r->received_s),
            1e6 * (t_first - t_write0),
            1e3 * (t_end - t_matched), ds.writes, 1e3 * ds.write_s, ds.waited,
-           1e3 * ds.max_write_s, ds.timeouts, r->received_s);
+           1e3 * ds.max_write_s, ds.timeouts);
 }
 
 static void serve(tsd_server *srv, tsd_request *r, worker *w) {
