@@ -40,6 +40,7 @@ typedef struct setting {
 } setting;
 
 #define OFF(f) offsetof(tsd_config, f)
+_Static_assert(TSD_ID_MAX <= sizeof((tsd_config *)0)->robot_file, "set_from_json's scratch buffer");
 static const setting settings[] = {
     {"domain_id", "--domain", K_U32, OFF(domain_id), 0, 232, "DDS domain id (default 0)"},
     {"bench_id", "--bench", K_STRING, OFF(bench_id), 1, TSD_ID_MAX, "bench id (default bench-1)"},
@@ -160,8 +161,19 @@ static int set_from_text(tsd_config *c, const setting *s, const char *text, char
 static int set_from_json(tsd_config *c, const setting *s, tsio_json_ctx *jc, json_t *root) {
   char *p = (char *)c + s->offset;
   switch (s->kind) {
-  case K_STRING:
-    return tsio_json_get_string(jc, root, s->key, p, (size_t)s->max, false);
+  case K_STRING: {
+    /* Read into a scratch buffer first: a refused value must leave the
+     * setting as it was, and the file gets the same length rule as the flag. */
+    char text[sizeof ((tsd_config *)0)->robot_file]; /* the longest string setting */
+    int rc = tsio_json_get_string(jc, root, s->key, text, (size_t)s->max, false);
+    if (rc == 1) {
+      if (strlen(text) < (size_t)s->min)
+        return tsio_json_fail(jc, s->key, "must be at least %g byte(s) long, got an empty string",
+                              s->min);
+      memcpy(p, text, strlen(text) + 1);
+    }
+    return rc;
+  }
   case K_LEVEL: {
     char name[16];
     int rc = tsio_json_get_string(jc, root, s->key, name, sizeof name, false);

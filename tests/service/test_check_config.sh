@@ -40,6 +40,11 @@ printf '{"limits": {"force_peak": 3}}\n' >"$WORK/badlimit.json"
 check 2 "$WORK/badlimit.json: limits.*force_peak" --check-config "$WORK/badlimit.json"
 printf '{"block_size": 0}\n' >"$WORK/range.json"
 check 2 "block_size" --check-config "$WORK/range.json"
+# An empty bench id is refused from the file as from the flag (found by
+# fuzz_config: the file's strings had no lower length bound).
+printf '{"bench_id": ""}\n' >"$WORK/empty-bench.json"
+check 2 "$WORK/empty-bench.json: bench_id: must be at least 1 byte" --check-config "$WORK/empty-bench.json"
+check 2 "\-\-bench: must be 1 to 127 bytes" --check-config "$WORK/good.json" --bench ''
 
 # A robot file with an unknown key, one with an impossible geometry.
 sed 's/"link_mass_kg"/"link_mas_kg"/' "$ROBOT" >"$WORK/robot-key.json"
