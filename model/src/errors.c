@@ -35,6 +35,11 @@ int tsk_diag_fail(tsk_diag *diag, int err, const char *fmt, ...) {
     va_start(ap, fmt);
     vsnprintf(diag->msg, sizeof diag->msg, fmt, ap);
     va_end(ap);
+    /* One line, whatever the input held: a key or value quoted from a file
+     * may carry control characters (a newline would split a log line). */
+    for (char *p = diag->msg; *p; p++)
+      if ((unsigned char)*p < 0x20 || *p == 0x7f)
+        *p = '?';
   }
   return err;
 }

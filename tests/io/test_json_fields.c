@@ -113,6 +113,12 @@ static void test_check_keys(void **state) {
   static const char *const some[] = {"rate_hz", "gain", "name", NULL};
   assert_int_equal(tsio_json_check_keys(&f->c, f->root, some), TSK_EINVAL);
   assert_string_equal(f->diag.msg, "cfg.json: on: unknown key");
+  /* a key with control characters still gives a one-line message */
+  json_t *odd = json_pack("{s:i}", "a\nb\tc", 1);
+  assert_non_null(odd);
+  assert_int_equal(tsio_json_check_keys(&f->c, odd, some), TSK_EINVAL);
+  assert_string_equal(f->diag.msg, "cfg.json: a?b?c: unknown key");
+  json_decref(odd);
   /* a NULL diag is allowed everywhere */
   tsio_json_ctx quiet;
   tsio_json_ctx_init(&quiet, NULL, NULL);

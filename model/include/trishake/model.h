@@ -49,7 +49,8 @@ typedef struct tsk_diag {
   char msg[256];
 } tsk_diag;
 
-/* Formats a one-line message into `diag` (if not NULL; cut at its size) and
+/* Formats a one-line message into `diag` (if not NULL; cut at its size;
+ * control characters, e.g. from a quoted file, become "?") and
  * returns `err`, so that `return tsk_diag_fail(diag, TSK_EINVAL, "...")`
  * reports and fails in one step. Every trishake library uses this one. */
 int tsk_diag_fail(tsk_diag *diag, int err, const char *fmt, ...)
