@@ -70,6 +70,9 @@ static const setting settings[] = {
      "samples per channel of a sampled record accepted (default 2000000: 100 s at 20 kHz)"},
     {"predict_workers", "--predict-workers", K_U32, OFF(predict_workers), 1, 64,
      "predictions delivered concurrently (default 4)"},
+    {"status_renew_samples", "--status-renew", K_U32, OFF(status_renew_samples), 16, 10000000,
+     "statuses written before the status writer is renewed, bounding what Cyclone keeps of "
+     "them (default 4096)"},
     {"cache_mb", "--cache-mb", K_U32, OFF(cache_mb), 0, 65536,
      "memory for predictions kept between check and delivery, MiB (default 256)"},
     {"pass_threads", "--pass-threads", K_U32, OFF(pass_threads), 0, 16,
@@ -106,6 +109,7 @@ static void defaults(tsd_config *c) {
   c->max_record_samples = 2000000;
   c->predict_workers = 4;
   c->cache_mb = 256;
+  c->status_renew_samples = 4096;
   c->pass_threads = 0;
   c->client_timeout_s = 10;
   c->log_level = TSD_INFO;

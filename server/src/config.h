@@ -29,6 +29,7 @@ typedef struct tsd_config {
   uint32_t max_record_samples; /* per channel of a sampled record */
   uint32_t predict_workers; /* threads delivering predictions concurrently */
   uint32_t cache_mb;        /* memory for keeping predictions between pass and delivery */
+  uint32_t status_renew_samples; /* statuses per status writer before it is renewed (publish.c) */
   uint32_t pass_threads;    /* threads of one prediction pass (0: one per online CPU) */
   double client_timeout_s;  /* a predict client that takes nothing this long is lost */
   int log_level;            /* tsd_level */

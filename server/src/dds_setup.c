@@ -24,13 +24,15 @@ static dds_entity_t reader(tsd_server *srv, tsw_topic t) {
   return r;
 }
 
+dds_entity_t tsd_status_writer_create(tsd_server *srv) { return writer(srv, TSW_STATUS); }
+
 int tsd_dds_create(tsd_server *srv) {
   srv->pp = dds_create_participant((dds_domainid_t)srv->cfg.domain_id, NULL, NULL);
   CHECK(srv, srv->pp, "creating the participant");
   CHECK(srv, tsw_topics_create(srv->pp, srv->topics), "creating topics");
   CHECK(srv, srv->rd_request = reader(srv, TSW_REQUEST), "creating the request reader");
   CHECK(srv, srv->rd_control = reader(srv, TSW_CONTROL), "creating the control reader");
-  CHECK(srv, srv->wr_status = writer(srv, TSW_STATUS), "creating the status writer");
+  CHECK(srv, srv->wr_status = tsd_status_writer_create(srv), "creating the status writer");
   CHECK(srv, srv->wr_cmd = writer(srv, TSW_COMMAND), "creating the command writer");
   CHECK(srv, srv->wr_force = writer(srv, TSW_FORCE), "creating the force writer");
   CHECK(srv, srv->wr_state = writer(srv, TSW_BENCH_STATE), "creating the bench-state writer");

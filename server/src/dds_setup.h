@@ -8,4 +8,8 @@
  * Returns 0, or -1 (logged; whatever was created goes with the participant). */
 int tsd_dds_create(tsd_server *srv);
 
+/* A status writer (publish.c renews it now and then). Returns the writer
+ * or a negative DDS return code. */
+dds_entity_t tsd_status_writer_create(tsd_server *srv);
+
 #endif

@@ -3,6 +3,8 @@
  * do (server/README.md, "QoS"). */
 #include "publish.h"
 
+#include "dds_setup.h"
+
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -13,10 +15,10 @@ static bool is_terminal(trishake_RequestState s) {
 }
 
 /* Keeps the durable status history bounded: the status of a finished
- * request stays for late joiners until 256 newer ones have finished. */
-static void retire_old_instance(tsd_server *srv, const char *request_id) {
+ * request stays for late joiners until 256 newer ones have finished.
+ * Caller holds status_lock. */
+static void retire_old_instance_locked(tsd_server *srv, const char *request_id) {
   char old[TSD_ID_MAX] = "";
-  pthread_mutex_lock(&srv->status_lock);
   unsigned cap = sizeof srv->done_ids / sizeof srv->done_ids[0];
   if (srv->done_count == cap)
     memcpy(old, srv->done_ids[srv->done_next], TSD_ID_MAX);
@@ -24,7 +26,6 @@ static void retire_old_instance(tsd_server *srv, const char *request_id) {
     srv->done_count++;
   snprintf(srv->done_ids[srv->done_next], TSD_ID_MAX, "%s", request_id);
   srv->done_next = (srv->done_next + 1) % cap;
-  pthread_mutex_unlock(&srv->status_lock);
   if (!old[0])
     return;
   trishake_RequestStatus key;
@@ -33,12 +34,38 @@ static void retire_old_instance(tsd_server *srv, const char *request_id) {
   key.request_id = old;
   key.client_name = key.message = "";
   dds_return_t rc = dds_unregister_instance(srv->wr_status, &key);
+  /* Not found: it was written by the previous writer (see below). */
   if (rc < 0 && rc != DDS_RETCODE_PRECONDITION_NOT_MET)
     tsd_logf(&srv->log, TSD_WARN, "unregistering status of %s: %s", old, dds_strretcode(rc));
 }
 
-static dds_return_t write_status(tsd_server *srv, trishake_RequestStatus *st) {
-  dds_return_t rc = dds_write(srv->wr_status, st);
+/* The wire sample of a status of r (borrowing r's strings). The caller
+ * frees st->summary.violations._buffer. */
+static void status_fill(tsd_server *srv, const tsd_request *r, trishake_RequestStatus *st,
+                        trishake_RequestState state, trishake_Reason reason, const char *message,
+                        const tsd_status_extra *extra, uint32_t status_seq) {
+  memset(st, 0, sizeof *st);
+  st->bench_id = (char *)r->bench_id;
+  st->request_id = (char *)r->request_id;
+  st->client_name = (char *)r->client_name;
+  st->mode = r->mode;
+  st->state = state;
+  st->reason = reason;
+  st->message = (char *)(message ? message : "");
+  st->samples_total = extra && extra->samples_total ? extra->samples_total : r->n_samples;
+  st->samples_done = extra ? extra->samples_done : 0;
+  st->ramp_s = r->profile.ramp_s;
+  st->server_ramp = r->server_ramp;
+  if (extra && extra->with_summary && tsw_summary_fill(&st->summary, &r->summary) < 0)
+    tsd_logf(&srv->log, TSD_WARN, "%s: no memory for the violations list", r->request_id);
+  st->status_seq = status_seq;
+  st->queue_position = extra && state == trishake_REQ_QUEUED ? extra->queue_position : 0;
+}
+
+/* Caller holds status_lock (the writer may be renewed by another thread). */
+static dds_return_t write_status_locked(tsd_server *srv, dds_entity_t wr,
+                                        trishake_RequestStatus *st) {
+  dds_return_t rc = dds_write(wr, st);
   if (rc < 0)
     tsd_logf(&srv->log, TSD_ERROR, "writing status of %s: %s", st->request_id,
              dds_strretcode(rc));
@@ -46,35 +73,68 @@ static dds_return_t write_status(tsd_server *srv, trishake_RequestStatus *st) {
            st->request_id, tsw_state_name(st->state),
            st->reason != trishake_REASON_NONE ? tsw_reason_name(st->reason) : "",
            st->message[0] ? ": " : "", st->message);
+  srv->status_written++;
   return rc;
+}
+
+/* Cyclone DDS 0.10.2 keeps memory for every sample its transient-local
+ * writer has written while a remote reader is matched, unregistered
+ * instance or not, until the writer is deleted (measured with a writer of
+ * this topic and one remote reader: ~9 kB per request, RSS linear in the
+ * number of statuses; a volatile writer stays flat; see
+ * eclipse-cyclonedds/cyclonedds#1703). A daemon that serves requests for
+ * months cannot keep one status writer, so every cfg.status_renew_samples
+ * statuses a fresh one takes over: it first carries on the latest status of
+ * every request that is not final yet (same status_seq: clients take it as
+ * a repeat), then the writer before the previous one is deleted. The
+ * previous one stays, so late joiners still get the finished requests of
+ * the last one to two generations (at least the last 256, as documented).
+ * Caller holds status_lock. */
+static void renew_status_writer_locked(tsd_server *srv) {
+  srv->status_written = 0;
+  dds_entity_t fresh = tsd_status_writer_create(srv);
+  if (fresh < 0) {
+    tsd_logf(&srv->log, TSD_WARN, "renewing the status writer: %s (kept the old one)",
+             dds_strretcode(fresh));
+    return;
+  }
+  uint32_t carried = 0;
+  for (tsd_request *r = srv->active_statuses; r; r = r->active_next) {
+    const tsd_last_status *ls = &r->last_status;
+    trishake_RequestStatus st;
+    status_fill(srv, r, &st, ls->state, ls->reason, ls->message, &ls->extra, ls->status_seq);
+    if (dds_write(fresh, &st) < 0)
+      tsd_logf(&srv->log, TSD_WARN, "%s: carrying the status over failed", r->request_id);
+    dds_free(st.summary.violations._buffer);
+    carried++;
+  }
+  if (srv->wr_status_prev > 0) {
+    dds_return_t rc = dds_delete(srv->wr_status_prev);
+    if (rc < 0)
+      tsd_logf(&srv->log, TSD_WARN, "deleting the old status writer: %s", dds_strretcode(rc));
+  }
+  srv->wr_status_prev = srv->wr_status;
+  srv->wr_status = fresh;
+  tsd_logf(&srv->log, TSD_DEBUG, "status writer renewed (%u statuses carried over)", carried);
 }
 
 dds_return_t tsd_status_publish(tsd_server *srv, tsd_request *r, trishake_RequestState state,
                                 trishake_Reason reason, const char *message,
                                 const tsd_status_extra *extra) {
   trishake_RequestStatus st;
-  memset(&st, 0, sizeof st);
-  st.bench_id = r->bench_id;
-  st.request_id = r->request_id;
-  st.client_name = r->client_name;
-  st.mode = r->mode;
-  st.state = state;
-  st.reason = reason;
-  st.message = (char *)(message ? message : "");
-  st.samples_total = extra && extra->samples_total ? extra->samples_total : r->n_samples;
-  st.samples_done = extra ? extra->samples_done : 0;
-  st.ramp_s = r->profile.ramp_s;
-  st.server_ramp = r->server_ramp;
-  if (extra && extra->with_summary && tsw_summary_fill(&st.summary, &r->summary) < 0)
-    tsd_logf(&srv->log, TSD_WARN, "%s: no memory for the violations list", r->request_id);
   pthread_mutex_lock(&srv->status_lock);
-  st.status_seq = ++r->status_seq;
+  status_fill(srv, r, &st, state, reason, message, extra, ++r->status_seq);
+  if (srv->status_written >= srv->cfg.status_renew_samples)
+    renew_status_writer_locked(srv);
+  dds_return_t rc = write_status_locked(srv, srv->wr_status, &st);
+  if (is_terminal(state)) {
+    tsd_status_unlink(r);
+    retire_old_instance_locked(srv, r->request_id);
+  } else {
+    tsd_status_link(srv, r, state, reason, message, extra);
+  }
   pthread_mutex_unlock(&srv->status_lock);
-  st.queue_position = extra && state == trishake_REQ_QUEUED ? extra->queue_position : 0;
-  dds_return_t rc = write_status(srv, &st);
   dds_free(st.summary.violations._buffer);
-  if (is_terminal(state))
-    retire_old_instance(srv, r->request_id);
   return rc;
 }
 
@@ -91,8 +151,12 @@ dds_return_t tsd_status_reject_raw(tsd_server *srv, const trishake_ProfileReques
   st.message = (char *)message;
   st.status_seq = 1;
   st.ramp_s = rq->ramp_s;
-  dds_return_t rc = write_status(srv, &st);
-  retire_old_instance(srv, rq->request_id);
+  pthread_mutex_lock(&srv->status_lock);
+  if (srv->status_written >= srv->cfg.status_renew_samples)
+    renew_status_writer_locked(srv);
+  dds_return_t rc = write_status_locked(srv, srv->wr_status, &st);
+  retire_old_instance_locked(srv, rq->request_id);
+  pthread_mutex_unlock(&srv->status_lock);
   return rc;
 }
 

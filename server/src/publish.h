@@ -5,18 +5,12 @@
 
 #include "server.h"
 
-/* Extra fields of one status. */
-typedef struct tsd_status_extra {
-  uint64_t samples_done;
-  uint64_t samples_total; /* 0: the request's n_samples */
-  bool with_summary;      /* fill Summary from r->summary */
-  uint32_t queue_position; /* REQ_QUEUED: 1 = next */
-} tsd_status_extra;
-
 /* Publishes the next status of r (status_seq + 1). Never blocks (the
- * status writer is KEEP_LAST), so it may be called with srv->lock held. Terminal states also
- * retire the status instance once 256 newer requests have finished, so the
- * durable history stays bounded. Returns the DDS return code (logged). */
+ * status writer is KEEP_LAST), so it may be called with srv->lock held.
+ * Terminal states also retire the status instance once 256 newer requests
+ * have finished, so the durable history stays bounded; every
+ * cfg.status_renew_samples statuses the writer itself is renewed (see
+ * publish.c). Returns the DDS return code (logged). */
 dds_return_t tsd_status_publish(tsd_server *srv, tsd_request *r, trishake_RequestState state,
                                 trishake_Reason reason, const char *message,
                                 const tsd_status_extra *extra);

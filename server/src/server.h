@@ -15,6 +15,24 @@
 
 typedef struct tsd_route tsd_route;
 
+/* Extra fields of one status (publish.h). */
+typedef struct tsd_status_extra {
+  uint64_t samples_done;
+  uint64_t samples_total; /* 0: the request's n_samples */
+  bool with_summary;      /* fill Summary from the request's summary */
+  uint32_t queue_position; /* REQ_QUEUED: 1 = next */
+} tsd_status_extra;
+
+/* The latest status of a request that is not final yet, so that a renewed
+ * status writer can carry it on (publish.c). */
+typedef struct tsd_last_status {
+  trishake_RequestState state;
+  trishake_Reason reason;
+  char *message; /* malloc'd, or NULL */
+  tsd_status_extra extra;
+  uint32_t status_seq;
+} tsd_last_status;
+
 /* One request, owned by exactly one thread at a time (main thread, then a
  * queue, then a worker or the run thread), which frees it. */
 typedef struct tsd_request {
@@ -34,6 +52,11 @@ typedef struct tsd_request {
   dds_instance_handle_t requester; /* publication handle of the client's writer */
   double received_s;               /* monotonic, when the dispatcher took it */
   uint32_t status_seq;             /* guarded by tsd_server.status_lock */
+  /* While its status is not final: linked in tsd_server.active_statuses
+   * with that status (guarded by tsd_server.status_lock). */
+  struct tsd_server *status_owner; /* non-NULL while linked */
+  tsd_last_status last_status;
+  struct tsd_request *active_prev, *active_next;
   bool abort_requested;            /* guarded by tsd_server.lock */
   struct tsd_request *next;        /* queue link */
 } tsd_request;
@@ -86,7 +109,12 @@ typedef struct tsd_server {
   struct tsd_pass_pool *pass_pool; /* pass helper threads (pass.h) */
   tsd_idset ids; /* request ids seen (duplicates); main thread only */
 
-  pthread_mutex_t status_lock; /* status_seq and the terminal-instance ring */
+  /* Statuses: every write to the status writer, status_seq, the
+   * terminal-instance ring and the writer's renewal (publish.c). */
+  pthread_mutex_t status_lock;
+  dds_entity_t wr_status_prev;    /* the previous status writer, or 0 */
+  uint32_t status_written;        /* on wr_status since it was created */
+  tsd_request *active_statuses;   /* requests whose status is not final */
   char done_ids[256][TSD_ID_MAX]; /* recent finished requests' status instances */
   unsigned done_next, done_count;
 
@@ -108,7 +136,16 @@ tsd_request *tsd_queue_pop(tsd_queue *q);
 bool tsd_queue_remove(tsd_queue *q, tsd_request *r);
 
 tsd_request *tsd_request_new(void);
+/* Frees r (unlinking its status from srv->active_statuses if a final
+ * status never came). */
 void tsd_request_free(tsd_request *r);
+
+/* r's latest status while it is not final (caller holds
+ * srv->status_lock): links r into srv->active_statuses, or updates it;
+ * tsd_status_unlink takes it out (no-op when not linked). */
+void tsd_status_link(tsd_server *srv, tsd_request *r, trishake_RequestState state,
+                     trishake_Reason reason, const char *message, const tsd_status_extra *extra);
+void tsd_status_unlink(tsd_request *r);
 
 /* Waits on srv->cond (predict workers: srv->predict_cond) for at most
  * timeout_s (caller holds srv->lock). */

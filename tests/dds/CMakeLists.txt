@@ -6,7 +6,7 @@ target_link_libraries(rawpub PRIVATE trishake_ddsclient)
 set_target_properties(rawpub PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 find_program(TRISHAKE_SH sh REQUIRED)
-foreach(t csv_identity rejections concurrent queue_abort stalled_monitor sigterm)
+foreach(t csv_identity rejections concurrent queue_abort stalled_monitor sigterm status_renew)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
     add_test(NAME dds_${t} COMMAND ${TRISHAKE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
     set_tests_properties(dds_${t} PROPERTIES

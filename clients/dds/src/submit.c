@@ -227,8 +227,14 @@ tsdc_outcome tsdc_submit(tsdc_session *s, const tsdc_submit_opts *o, const tsdc_
     rc = dds_write(s->wr_request, &rq);
     if (rc < 0)
       tsdc_fail(err, err_size, "writing the request: %s", dds_strretcode(rc));
-    else
+    else {
       out = wait_done(&c, ws, res->submitted_s + o->timeout_s, err, err_size);
+      /* Done with this request: without the unregistration a long-lived
+       * client's writer, and the daemon's reader, would keep one instance
+       * per request it ever made (measured: the daemon grew ~6 kB per
+       * request under the soak test). */
+      (void)dds_unregister_instance(s->wr_request, &rq);
+    }
   }
   res->samples_received = c.ra.samples;
   res->complete = c.ra.complete && !c.ra.error[0];

@@ -1,0 +1,58 @@
+#!/bin/sh
+# The status writer is renewed every --status-renew statuses (publish.c:
+# Cyclone keeps memory for every sample a transient-local writer wrote).
+# With a renewal every 16 statuses and a few hundred statuses in all:
+#   - a run queued before the renewals and a running one finish normally,
+#     their CSVs equal to predict;
+#   - a monitor that joins after the renewals still sees the queued run as
+#     queued (its status was carried over to the new writer);
+#   - a monitor that watched throughout saw every request finish once.
+. "$(dirname "$0")/harness.sh"
+start_daemon 141 --status-renew 16 --log-level debug
+
+LONG="--profile paper-1 --rate 1000 --duration 5 --ramp 0.2"
+SHORT="--profile paper-2 --rate 1000 --duration 0.5 --ramp 0.1"
+# shellcheck disable=SC2086
+ts predict $LONG --out "$WORK/long.predict.csv" 2>/dev/null
+# shellcheck disable=SC2086
+ts predict $SHORT --out "$WORK/short.predict.csv" 2>/dev/null
+
+spawn timeout 30 "$BIN/trishake" monitor --domain "$DOMAIN" --csv --duration 12 \
+  >"$WORK/mon.csv" 2>"$WORK/mon.err"
+MON=$LAST
+sleep 0.5
+# shellcheck disable=SC2086
+spawn timeout 30 "$BIN/trishake" submit --domain "$DOMAIN" --mode run $LONG --request-id ren-long \
+  --out "$WORK/long.csv" 2>"$WORK/long.err"
+PL=$LAST
+wait_for_log "ren-long REQ_RUNNING" 10 || fail "ren-long never ran"
+# shellcheck disable=SC2086
+spawn timeout 30 "$BIN/trishake" submit --domain "$DOMAIN" --mode run $SHORT --request-id ren-queued \
+  --out "$WORK/queued.csv" 2>"$WORK/queued.err"
+PQ=$LAST
+wait_for_log "ren-queued REQ_QUEUED" 10 || fail "ren-queued was not queued"
+
+# A burst of predictions: hundreds of statuses, many renewals.
+timeout 20 "$TESTBIN/loadgen" "$DOMAIN" 1.5 1 >"$WORK/load.out" 2>"$WORK/load.err" ||
+  fail "loadgen: $(cat "$WORK/load.err" "$WORK/load.out")"
+cat "$WORK/load.out"
+renewals=$(grep -c "status writer renewed" "$WORK/daemon.log")
+[ "$renewals" -ge 4 ] || fail "only $renewals status writer renewals"
+grep -q "ren-long REQ_DONE" "$WORK/daemon.log" && fail "ren-long ended before the late monitor joined"
+
+timeout 10 "$BIN/trishake" monitor --domain "$DOMAIN" --csv --duration 1.5 >"$WORK/late.csv" 2>/dev/null
+grep -q '^status,.*,ren-queued,.*,REQ_QUEUED,' "$WORK/late.csv" ||
+  fail "a late monitor does not see ren-queued as queued after $renewals renewals"
+grep -q '^status,.*,ren-long,.*,REQ_RUNNING,' "$WORK/late.csv" ||
+  fail "a late monitor does not see ren-long running"
+echo "ok late monitor after $renewals renewals: ren-queued queued, ren-long running"
+
+expect_exit 0 "$PL" "ren-long"
+expect_exit 0 "$PQ" "ren-queued"
+cmp "$WORK/long.csv" "$WORK/long.predict.csv" || fail "ren-long: CSV differs from predict"
+cmp "$WORK/queued.csv" "$WORK/short.predict.csv" || fail "ren-queued: CSV differs from predict"
+expect_exit 0 "$MON" "monitor"
+requests=$(sed -n 's/.*requests \([0-9]*\),.*/\1/p' "$WORK/load.out")
+done_n=$(grep -c '^status,.*,REQ_DONE,' "$WORK/mon.csv")
+[ "$done_n" = $((requests + 2)) ] || fail "monitor saw $done_n finish, $((requests + 2)) made"
+echo "ok $((requests + 2)) requests, each seen finishing once by the monitor; runs equal to predict"

@@ -1,0 +1,105 @@
+#!/bin/sh
+# Load and soak: for SOAK_S seconds (TRISHAKE_SOAK_S, default 180) one
+# daemon serves 8 long-lived predict clients (tests/load/loadgen.c: back to
+# back 0.5 s / 10 kHz predictions, every row checked against the local
+# model), 32 monitors, and a run that lasts the whole time. Asserts:
+#   - every prediction complete and equal to the local model (loadgen), no
+#     client error;
+#   - the run's CSV equal, byte for byte, to `trishake predict` of it;
+#   - every monitor saw every request finish (the statuses are reliable: as
+#     many REQ_DONE as requests made) and a strictly increasing state stream;
+#   - the daemon's RSS flat: after a warm-up (first third) it grows by less
+#     than RSS_SLACK_KB (default 8192) to the end;
+#   - the daemon stops cleanly on SIGTERM (exit 0; under ASan its leak check
+#     runs at that exit and would fail it).
+# Prints the latency figures of every client, the RSS series and the totals.
+. "$(dirname "$0")/../dds/harness.sh"
+SOAK_S=${TRISHAKE_SOAK_S:-180}
+SLACK_KB=${RSS_SLACK_KB:-8192}
+N_PREDICT=8
+N_MONITOR=32
+start_daemon 140
+
+RUN_S=$((SOAK_S - 5))
+ts predict --profile paper-1 --rate 1000 --duration "$RUN_S" --ramp 0.5 \
+  --out "$WORK/run.predict.csv" 2>/dev/null || fail "local predict of the run"
+
+m=1
+while [ $m -le $N_MONITOR ]; do
+  spawn timeout $((SOAK_S + 60)) "$BIN/trishake" monitor --domain "$DOMAIN" --csv \
+    --duration $((SOAK_S + 15)) >"$WORK/mon$m.csv" 2>"$WORK/mon$m.err"
+  eval "MON$m=\$LAST"
+  m=$((m + 1))
+done
+sleep 3
+
+# The daemon's resident set every 5 s (bounded by the soak's length).
+(
+  i=0
+  while [ $i -le $((SOAK_S / 5 + 10)) ] && kill -0 "$DPID" 2>/dev/null; do
+    echo "$((i * 5)) $(awk '/^VmRSS/ { print $2 }' "/proc/$DPID/status" 2>/dev/null)"
+    i=$((i + 1)); sleep 5
+  done
+) >"$WORK/rss.log" &
+PIDS="$PIDS $!"
+
+spawn timeout $((SOAK_S + 60)) "$BIN/trishake" submit --domain "$DOMAIN" --mode run \
+  --profile paper-1 --rate 1000 --duration "$RUN_S" --ramp 0.5 --request-id soak-run \
+  --out "$WORK/run.csv" 2>"$WORK/run.err"
+RUN=$LAST
+sleep 1
+i=1
+while [ $i -le $N_PREDICT ]; do
+  spawn timeout $((SOAK_S + 60)) "$TESTBIN/loadgen" "$DOMAIN" $((SOAK_S - 10)) "$i" \
+    >"$WORK/load$i.out" 2>"$WORK/load$i.err"
+  eval "LOAD$i=\$LAST"
+  i=$((i + 1))
+done
+
+requests=0
+i=1
+while [ $i -le $N_PREDICT ]; do
+  eval "pid=\$LOAD$i"
+  wait "$pid" || fail "loadgen $i exit $?: $(cat "$WORK/load$i.err" "$WORK/load$i.out")"
+  cat "$WORK/load$i.out"
+  n=$(sed -n 's/.*requests \([0-9]*\),.*/\1/p' "$WORK/load$i.out")
+  requests=$((requests + n))
+  i=$((i + 1))
+done
+wait "$RUN" || fail "run exit $?: $(cat "$WORK/run.err")"
+cmp "$WORK/run.predict.csv" "$WORK/run.csv" || fail "the run's CSV differs from its prediction"
+echo "ok run: $(($(wc -l <"$WORK/run.csv") - 1)) samples, equal to its prediction"
+
+want=$((requests + 1))
+m=1
+while [ $m -le $N_MONITOR ]; do
+  eval "pid=\$MON$m"
+  wait "$pid" || fail "monitor $m exit $?: $(cat "$WORK/mon$m.err")"
+  f="$WORK/mon$m.csv"
+  done_n=$(grep -c '^status,.*,REQ_DONE,' "$f")
+  [ "$done_n" = "$want" ] || fail "monitor $m: $done_n requests seen finishing, $want made"
+  awk -F, '$1 == "state" { if (n++ && $4 <= last) bad = 1; last = $4 }
+           END { exit (n < 100 || bad) }' "$f" || fail "monitor $m: bench states missing or out of order"
+  m=$((m + 1))
+done
+echo "ok $N_MONITOR monitors: each saw all $want requests finish"
+
+echo "daemon RSS (s kB):" $(tr '\n' ';' <"$WORK/rss.log")
+awk -v slack="$SLACK_KB" -v soak="$SOAK_S" '
+  BEGIN { n = 0 }
+  NF == 2 { t[n] = $1; r[n] = $2; n++ }
+  END {
+    if (n < 4) { print "too few RSS samples"; exit 1 }
+    for (i = 0; i < n && t[i] < soak / 3; i++) ;
+    warm = r[i]; last = r[n - 1]
+    printf "daemon_rss_kb_start: %d\ndaemon_rss_kb_after_warmup: %d (t = %d s)\ndaemon_rss_kb_end: %d\n", r[0], warm, t[i], last
+    exit (last - warm > slack)
+  }' "$WORK/rss.log" || fail "the daemon's RSS grew by more than $SLACK_KB kB after the warm-up"
+
+kill -TERM "$DPID"
+wait "$DPID"; st=$?
+[ "$st" = 0 ] || fail "trishaked exit $st on SIGTERM"
+if grep -q "LeakSanitizer\|AddressSanitizer\|runtime error" "$WORK/daemon.log"; then
+  fail "sanitizer report in the daemon log"
+fi
+echo "ok soak: ${SOAK_S} s, $requests predictions + 1 run, $N_MONITOR monitors, nothing lost"
