@@ -1,7 +1,8 @@
 # The Debian package, from the same install() rules as `cmake --install`:
 #   cmake --build build && (cd build && cpack -G DEB)
 # gives trishake_<version>_<arch>.deb. Files: /usr/sbin/trishaked,
-# /usr/bin/trishake, /usr/bin/trishake-fastdds, /etc/trishake/trishaked.json
+# /usr/bin/trishake, /usr/bin/trishake-fastdds, /usr/bin/trishake-make-pki,
+# /etc/trishake/trishaked.json
 # (a conffile), /usr/share/trishake/ (robot file, Cyclone configurations),
 # /usr/lib/systemd/system/trishaked@.service.
 set(CPACK_GENERATOR DEB)
@@ -23,6 +24,8 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Library dependencies from the binaries themselves (dpkg-shlibdeps, in
 # dpkg-dev): libddsc0debian, libfastrtps, libjansson4, libgsl27, libsystemd0...
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# trishake-make-pki runs the openssl command (no library: not found by shlibdeps).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "openssl")
 # Installed as /usr, config under /etc: DESTDIR staging, so that the
 # install-time paths written into the unit and the config are the real ones.
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

@@ -12,6 +12,7 @@ add_library(trishake_wire STATIC
   src/qos.c
   src/convert.c
   src/match.c
+  src/security.c
 )
 # trishake_types is an INTERFACE library carrying the generated trishake.c:
 # linked PRIVATE here so that the descriptors are compiled once, into
@@ -20,3 +21,12 @@ target_link_libraries(trishake_wire PRIVATE trishake_types)
 target_include_directories(trishake_wire PUBLIC include ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(trishake_wire PUBLIC CycloneDDS::ddsc trishake_model)
 target_compile_definitions(trishake_wire PRIVATE _POSIX_C_SOURCE=200809L)
+
+# DDS Security: OpenSSL checks the credentials; Cyclone's plugins are named
+# by full path (Debian installs them outside the loader's search path).
+find_package(OpenSSL REQUIRED)
+target_link_libraries(trishake_wire PRIVATE OpenSSL::Crypto)
+target_compile_definitions(trishake_wire PRIVATE
+  TSW_SEC_AUTH_LIB="$<TARGET_FILE:CycloneDDS::dds_security_auth>"
+  TSW_SEC_AC_LIB="$<TARGET_FILE:CycloneDDS::dds_security_ac>"
+  TSW_SEC_CRYPTO_LIB="$<TARGET_FILE:CycloneDDS::dds_security_crypto>")

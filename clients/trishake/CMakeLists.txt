@@ -38,3 +38,9 @@ if(TRISHAKE_DDS)
   set_source_files_properties(${TSC_REPLAY_SOURCES} PROPERTIES COMPILE_DEFINITIONS _POSIX_C_SOURCE=200809L)
 endif()
 # ---- end of records -----------------------------------------------------
+
+# trishake-make-pki: a test PKI for DDS Security (README.md, "Security"), a
+# shell script on openssl, beside the programs in build/bin and installed.
+configure_file(${PROJECT_SOURCE_DIR}/tools/trishake-make-pki ${CMAKE_BINARY_DIR}/bin/trishake-make-pki
+  COPYONLY)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/trishake-make-pki DESTINATION bin)

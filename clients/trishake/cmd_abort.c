@@ -11,7 +11,7 @@ static const char *const cmd = "abort";
 enum { OPT_REQUEST = TSC_DDS_OPT_FIRST_FREE, OPT_TIMEOUT };
 
 static const char help[] =
-    "usage: trishake abort [--bench ID] [--domain N] [--request ID] [--timeout S]\n"
+    "usage: trishake abort [--bench ID] [--domain N] [--secure DIR] [--request ID] [--timeout S]\n"
     "\n"
     "Aborts request ID on the bench (running, queued or predicting), or every\n"
     "request on it without --request. A running motion ramps down to rest within\n"
@@ -35,14 +35,10 @@ int tsc_cmd_abort(int argc, char **argv) {
   tsc_dds_target_init(&target);
   const char *request = NULL;
   double timeout_s = 10;
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
-    int t = tsc_dds_target_opt(&target, cmd, c, optarg);
-    if (t < 0)
+  while ((c = tsc_dds_getopt(&target, cmd, argc, argv, ":h", longopts)) != -1) {
+    if (c == TSC_DDS_OPT_BAD)
       return TSC_EXIT_USAGE;
-    if (t > 0)
-      continue;
     if (c == 'h')
       return fputs(help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
     if (c == OPT_REQUEST) {

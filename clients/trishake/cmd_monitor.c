@@ -25,7 +25,7 @@ enum { OPT_DURATION = TSC_DDS_OPT_FIRST_FREE, OPT_CSV, OPT_EVERY };
   "tau1_N,tau2_N,tau3_N,state,reason,status_seq,message\n"
 
 static const char help[] =
-    "usage: trishake monitor [--bench ID] [--domain N] [--duration S] [--every S] [--csv]\n"
+    "usage: trishake monitor [--bench ID] [--domain N] [--secure DIR] [--duration S] [--every S] [--csv]\n"
     "\n"
     "Follows a bench: its state (as the daemon publishes it, 50 Hz by default), every\n"
     "request status, and the server description. Runs until --duration S has passed\n"
@@ -143,14 +143,10 @@ int tsc_cmd_monitor(int argc, char **argv) {
   tsc_dds_target_init(&target);
   double duration_s = 0;
   ctx cx = {.csv = false, .every_s = 0.07, .next_line_s = 0, .last_mode = -1, .states = 0};
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
-    int t = tsc_dds_target_opt(&target, cmd, c, optarg);
-    if (t < 0)
+  while ((c = tsc_dds_getopt(&target, cmd, argc, argv, ":h", longopts)) != -1) {
+    if (c == TSC_DDS_OPT_BAD)
       return TSC_EXIT_USAGE;
-    if (t > 0)
-      continue;
     if (c == 'h')
       return fputs(help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
     if (c == OPT_CSV)

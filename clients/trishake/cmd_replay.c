@@ -16,7 +16,7 @@ enum { TSC__RP_MODE = TSC_DDS_OPT_FIRST_FREE, TSC__RP_TIMEOUT };
 
 static const char tsc__replay_help[] =
     "usage: trishake replay [--mode predict|run] [--out DIR] [--domain N] [--bench ID]\n"
-    "                       [record options] [profile options] FILE_OR_DIR...\n"
+    "                       [--secure DIR] [record options] [profile options] FILE_OR_DIR...\n"
     "\n"
     "Replays earthquake records through the trishake daemon serving --bench. Each\n"
     "FILE is a PEER .AT2/.DT2 or CSV record; each DIR stands for its *.AT2 and *.csv\n"
@@ -80,12 +80,11 @@ static int tsc__replay_parse(tsc_replay_opts *o, tsc_replay_inputs *in, int argc
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
   };
-  opterr = 0;
   int c, st = TSC_EXIT_OK;
-  while (st == TSC_EXIT_OK && (c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
-    const int t = tsc_dds_target_opt(&o->target, tsc__replay_cmd, c, optarg);
-    if (t != 0) {
-      st = t < 0 ? TSC_EXIT_USAGE : TSC_EXIT_OK;
+  while (st == TSC_EXIT_OK &&
+         (c = tsc_dds_getopt(&o->target, tsc__replay_cmd, argc, argv, ":ho:", longopts)) != -1) {
+    if (c == TSC_DDS_OPT_BAD) {
+      st = TSC_EXIT_USAGE;
     } else if (c == 'h') {
       o->help = 1;
     } else if (c == 'o') {

@@ -11,7 +11,7 @@ static const char *const cmd = "status";
 enum { OPT_WAIT = TSC_DDS_OPT_FIRST_FREE, OPT_LONG };
 
 static const char help[] =
-    "usage: trishake status [--domain N] [--bench ID] [--wait S] [--long]\n"
+    "usage: trishake status [--domain N] [--bench ID] [--secure DIR] [--wait S] [--long]\n"
     "\n"
     "Lists the trishake daemons on the domain: bench, host, pid, version, start time,\n"
     "block size, lead time, queue length and limits (mm, N at this edge). Without\n"
@@ -76,18 +76,12 @@ int tsc_cmd_status(int argc, char **argv) {
   };
   tsc_dds_target target;
   tsc_dds_target_init(&target);
-  bool bench_given = false, long_form = false;
+  bool long_form = false;
   double wait_s = 0;
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
-    int t = tsc_dds_target_opt(&target, cmd, c, optarg);
-    if (t < 0)
+  while ((c = tsc_dds_getopt(&target, cmd, argc, argv, ":h", longopts)) != -1) {
+    if (c == TSC_DDS_OPT_BAD)
       return TSC_EXIT_USAGE;
-    if (t > 0) {
-      bench_given = bench_given || c == TSC_DDS_OPT_BENCH;
-      continue;
-    }
     if (c == 'h')
       return fputs(help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
     if (c == OPT_WAIT) {
@@ -108,8 +102,8 @@ int tsc_cmd_status(int argc, char **argv) {
   int st = tsc_dds_open(cmd, &target, TSDC_USE_INFO | (long_form ? TSDC_USE_MONITOR : 0), &s);
   if (st != TSC_EXIT_OK)
     return st;
-  ctx cx = {.bench = bench_given ? target.bench : NULL, .shown = 0, .listed = listed};
-  if (wait_s > 0 && bench_given) {
+  ctx cx = {.bench = target.bench_given ? target.bench : NULL, .shown = 0, .listed = listed};
+  if (wait_s > 0 && target.bench_given) {
     char err[256];
     tsdc_server_info info;
     if (tsdc_wait_server(&s, wait_s, &info, err, sizeof err) == TSDC_OK)

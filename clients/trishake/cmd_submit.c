@@ -15,7 +15,7 @@ enum { OPT_MODE = TSC_DDS_OPT_FIRST_FREE, OPT_TIMEOUT, OPT_REQUEST_ID };
 static const char help[] =
     "usage: trishake submit [--profile NAME] [--x SPEC]... [--y SPEC]... [--theta SPEC]...\n"
     "                       [--rate HZ] [--duration S] [--ramp S] [--mode predict|run]\n"
-    "                       [--bench ID] [--domain N] [--timeout S] [--request-id ID]\n"
+    "                       [--bench ID] [--domain N] [--secure DIR] [--timeout S] [--request-id ID]\n"
     "                       [--record FILE [record options]] [--out FILE|-]\n"
     "\n"
     "Sends a profile to the trishake daemon serving --bench and writes the commands\n"
@@ -59,13 +59,11 @@ static int parse(opts *o, int argc, char **argv) {
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
   };
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
-    int t = tsc_dds_target_opt(&o->target, cmd, c, optarg);
-    if (t < 0) return TSC_EXIT_USAGE;
-    if (t > 0) continue;
+  while ((c = tsc_dds_getopt(&o->target, cmd, argc, argv, ":ho:", longopts)) != -1) {
     switch (c) {
+    case TSC_DDS_OPT_BAD:
+      return TSC_EXIT_USAGE;
     case 'h':
       o->help = 1;
       break;

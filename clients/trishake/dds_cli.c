@@ -9,15 +9,28 @@
 void tsc_dds_target_init(tsc_dds_target *t) {
   t->domain = 0;
   t->bench = "bench-1";
+  t->bench_given = false;
+  t->secure = NULL;
 }
 
-int tsc_dds_target_opt(tsc_dds_target *t, const char *cmd, int c, const char *arg) {
+/* Handles TSC_DDS_OPT_*. Returns 1 when `c` was one of them (0 otherwise),
+ * or -1 after printing a usage error. */
+static int target_opt(tsc_dds_target *t, const char *cmd, int c, const char *arg) {
   if (c == TSC_DDS_OPT_BENCH) {
     if (!arg[0] || strlen(arg) >= TSDC_ID_MAX) {
       tsc_cli_error(cmd, "--bench: must be 1 to %d bytes", TSDC_ID_MAX - 1);
       return -1;
     }
     t->bench = arg;
+    t->bench_given = true;
+    return 1;
+  }
+  if (c == TSC_DDS_OPT_SECURE) {
+    if (!arg[0]) {
+      tsc_cli_error(cmd, "--secure: needs a credentials directory");
+      return -1;
+    }
+    t->secure = arg;
     return 1;
   }
   if (c != TSC_DDS_OPT_DOMAIN) return 0;
@@ -33,6 +46,19 @@ int tsc_dds_target_opt(tsc_dds_target *t, const char *cmd, int c, const char *ar
   return 1;
 }
 
+int tsc_dds_getopt(tsc_dds_target *t, const char *cmd, int argc, char **argv,
+                   const char *shortopts, const struct option *longopts) {
+  opterr = 0;
+  for (;;) {
+    const int c = getopt_long(argc, argv, shortopts, longopts, NULL);
+    const int r = c == -1 ? 0 : target_opt(t, cmd, c, optarg);
+    if (r < 0)
+      return TSC_DDS_OPT_BAD;
+    if (r == 0)
+      return c;
+  }
+}
+
 int tsc_dds_parse_seconds(const char *cmd, const char *opt, const char *arg, double min,
                           double *out) {
   char *end = NULL;
@@ -46,8 +72,8 @@ int tsc_dds_parse_seconds(const char *cmd, const char *opt, const char *arg, dou
 }
 
 int tsc_dds_open(const char *cmd, const tsc_dds_target *t, unsigned use, tsdc_session *s) {
-  char err[256];
-  if (tsdc_session_open(s, t->domain, t->bench, cmd, use, err, sizeof err) < 0) {
+  char err[1536];
+  if (tsdc_session_open(s, t->domain, t->bench, cmd, use, t->secure, err, sizeof err) < 0) {
     tsc_cli_error(cmd, "%s", err);
     return TSC_EXIT_ERROR;
   }

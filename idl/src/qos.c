@@ -8,6 +8,8 @@
  * write until the reader's lease ran out). Flow control for predictions
  * comes from per-client KEEP_ALL writers in the client's own partition.
  */
+#include <stdio.h>
+
 #include "trishake/wire.h"
 
 static dds_qos_t *reliable(int32_t depth, dds_durability_kind_t durability) {
@@ -99,6 +101,12 @@ dds_qos_t *tsw_subscriber_qos(const char *reply_partition) {
     dds_qset_partition(q, 2, parts);
   }
   return q;
+}
+
+dds_qos_t *tsw_bench_partition_qos(const char *bench_id) {
+  char part[256];
+  snprintf(part, sizeof part, "%s%s", TSW_BENCH_PARTITION_PREFIX, bench_id);
+  return tsw_publisher_qos(part);
 }
 
 dds_qos_t *tsw_publisher_qos(const char *partition) {

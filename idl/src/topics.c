@@ -24,9 +24,15 @@ const dds_topic_descriptor_t *tsw_topic_desc(tsw_topic t) {
   return (unsigned)t < TSW_NTOPICS ? topics[t].desc : NULL;
 }
 
+dds_entity_t tsw_topic_create(dds_entity_t pp, tsw_topic t) {
+  if ((unsigned)t >= TSW_NTOPICS)
+    return DDS_RETCODE_BAD_PARAMETER;
+  return dds_create_topic(pp, topics[t].desc, topics[t].name, NULL, NULL);
+}
+
 dds_return_t tsw_topics_create(dds_entity_t pp, dds_entity_t out[TSW_NTOPICS]) {
   for (int t = 0; t < TSW_NTOPICS; t++) {
-    out[t] = dds_create_topic(pp, topics[t].desc, topics[t].name, NULL, NULL);
+    out[t] = tsw_topic_create(pp, (tsw_topic)t);
     if (out[t] < 0)
       return out[t];
   }

@@ -89,7 +89,7 @@ static uint32_t free_domain(uint32_t first) {
   for (uint32_t d = first; d < 232; d++) {
     tsdc_session s;
     char err[128];
-    if (tsdc_session_open(&s, d, "bench-server", "bench", TSDC_USE_INFO, err, sizeof err) < 0)
+    if (tsdc_session_open(&s, d, "bench-server", "bench", TSDC_USE_INFO, NULL, err, sizeof err) < 0)
       continue;
     int n = tsdc_list_servers(&s, 0, 0.3, NULL, NULL);
     tsdc_session_close(&s);
@@ -273,7 +273,7 @@ int main(int argc, char **argv) {
   tsdc_session s;
   char err[256];
   int status = 1;
-  if (tsdc_session_open(&s, domain, "bench-1", "bench", TSDC_USE_SUBMIT, err, sizeof err) < 0) {
+  if (tsdc_session_open(&s, domain, "bench-1", "bench", TSDC_USE_SUBMIT, NULL, err, sizeof err) < 0) {
     fprintf(stderr, "bench-server: %s\n", err);
     stop(&d);
     return 1;

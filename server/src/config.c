@@ -46,6 +46,8 @@ static const setting settings[] = {
     {"bench_id", "--bench", K_STRING, OFF(bench_id), 1, TSD_ID_MAX, "bench id (default bench-1)"},
     {"robot_file", "--robot", K_STRING, OFF(robot_file), 0, 512,
      "robot JSON file (default: the paper's robot)"},
+    {"secure", "--secure", K_STRING, OFF(secure_dir), 0, 512,
+     "DDS Security: the daemon's credentials directory (trishake-make-pki DIR/daemon)"},
     {"monitor_rate_hz", "--monitor-rate", K_DOUBLE, OFF(monitor_rate_hz), 0.1, 1000,
      "BenchState rate, Hz (default 50)"},
     {"block_size", "--block-size", K_U32, OFF(block_size), 1, 100000,

@@ -16,6 +16,7 @@ typedef struct tsd_config {
   uint32_t domain_id;
   char bench_id[TSD_ID_MAX];
   char robot_file[512];     /* "" = the paper's robot */
+  char secure_dir[512];     /* DDS Security credentials (README.md "Security"); "" = none */
   double monitor_rate_hz;   /* BenchState rate */
   uint32_t block_size;      /* samples per CommandBlock/ForceBlock (runs; a prediction's first) */
   uint32_t predict_block_size; /* samples per block of a prediction after its first */

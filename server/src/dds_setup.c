@@ -17,19 +17,54 @@ static dds_entity_t writer(tsd_server *srv, tsw_topic t) {
   return w;
 }
 
-static dds_entity_t reader(tsd_server *srv, tsw_topic t) {
+static dds_entity_t reader(dds_entity_t parent, tsd_server *srv, tsw_topic t) {
   dds_qos_t *q = tsw_reader_qos(t);
-  dds_entity_t r = dds_create_reader(srv->pp, srv->topics[t], q, NULL);
+  dds_entity_t r = dds_create_reader(parent, srv->topics[t], q, NULL);
   dds_delete_qos(q);
   return r;
 }
 
+/* The participant, secure when configured. Returns 0, -1, or 2 when the
+ * security plugins refuse credentials that passed our own checks (e.g. a
+ * permissions subject that is not the certificate's). */
+static int participant(tsd_server *srv) {
+  char err[1600];
+  srv->pp = tsw_participant_create(srv->cfg.domain_id, srv->cfg.secure_dir, err, sizeof err);
+  if (srv->pp < 0) {
+    tsd_logf(&srv->log, TSD_ERROR, "%s", err);
+    return srv->cfg.secure_dir[0] ? 2 : -1;
+  }
+  if (srv->cfg.secure_dir[0]) {
+    /* Which side starts a handshake follows from the GUIDs, and Fast DDS
+     * 2.9.1 clients authenticate only when we start (README "Security"). */
+    dds_guid_t g;
+    if (dds_get_guid(srv->pp, &g) == DDS_RETCODE_OK) {
+      char hex[2 * 12 + 1];
+      for (int i = 0; i < 12; i++)
+        snprintf(hex + 2 * i, 3, "%02x", g.v[i]);
+      tsd_logf(&srv->log, TSD_INFO, "secure (%s): participant GUID prefix %s",
+               srv->cfg.secure_dir, hex);
+    }
+  }
+  return 0;
+}
+
 int tsd_dds_create(tsd_server *srv) {
-  srv->pp = dds_create_participant((dds_domainid_t)srv->cfg.domain_id, NULL, NULL);
-  CHECK(srv, srv->pp, "creating the participant");
+  int prc = participant(srv);
+  if (prc != 0)
+    return prc;
   CHECK(srv, tsw_topics_create(srv->pp, srv->topics), "creating topics");
-  CHECK(srv, srv->rd_request = reader(srv, TSW_REQUEST), "creating the request reader");
-  CHECK(srv, srv->rd_control = reader(srv, TSW_CONTROL), "creating the control reader");
+  /* Secure: requests and controls come in this bench's partition, which
+   * the operators' permissions name (README.md, "Security"). */
+  dds_entity_t in = srv->pp;
+  if (srv->cfg.secure_dir[0]) {
+    dds_qos_t *sq = tsw_bench_partition_qos(srv->cfg.bench_id);
+    in = dds_create_subscriber(srv->pp, sq, NULL);
+    dds_delete_qos(sq);
+    CHECK(srv, in, "creating the bench-partition subscriber");
+  }
+  CHECK(srv, srv->rd_request = reader(in, srv, TSW_REQUEST), "creating the request reader");
+  CHECK(srv, srv->rd_control = reader(in, srv, TSW_CONTROL), "creating the control reader");
   CHECK(srv, srv->wr_status = writer(srv, TSW_STATUS), "creating the status writer");
   CHECK(srv, srv->wr_cmd = writer(srv, TSW_COMMAND), "creating the command writer");
   CHECK(srv, srv->wr_force = writer(srv, TSW_FORCE), "creating the force writer");

@@ -5,7 +5,8 @@
 #include "server.h"
 
 /* Participant, topics, readers, writers, waitset and guard condition.
- * Returns 0, or -1 (logged; whatever was created goes with the participant). */
+ * Returns 0, -1 (logged; whatever was created goes with the participant), or
+ * 2 when the security credentials are refused (logged; the exit status). */
 int tsd_dds_create(tsd_server *srv);
 
 #endif

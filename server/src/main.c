@@ -220,7 +220,7 @@ int main(int argc, char **argv) {
     fprintf(stderr, "trishaked: out of memory\n");
     return 1;
   }
-  char err[512] = "";
+  char err[1536] = "";
   const char *check = NULL;
   int crc = check_config_args(argc, argv, &check, err, sizeof err);
   if (crc == 0)
@@ -235,6 +235,14 @@ int main(int argc, char **argv) {
   tsk_diag diag = {{0}};
   if (crc == 0 && tsk_model_init(&srv->model, &srv->cfg.robot, &diag) < 0) {
     snprintf(err, sizeof err, "robot: %s", diag.msg);
+    crc = -1;
+  }
+  /* Refused here, naming the file, rather than by the plugins (which say
+   * only that the participant could not be created). */
+  char sec_err[1200];
+  if (crc == 0 && srv->cfg.secure_dir[0] &&
+      tsw_security_check(srv->cfg.secure_dir, sec_err, sizeof sec_err) < 0) {
+    snprintf(err, sizeof err, "--secure: %s", sec_err);
     crc = -1;
   }
   if (crc < 0 || check) {
@@ -268,8 +276,11 @@ int main(int argc, char **argv) {
     tsd_logf(&srv->log, TSD_ERROR, "out of resources at start-up");
     goto out;
   }
-  if (tsd_dds_create(srv) < 0)
+  const int drc = tsd_dds_create(srv);
+  if (drc != 0) {
+    status = drc > 0 ? drc : 1; /* 2: credentials refused */
     goto out;
+  }
   if (pthread_create(&srv->signals, NULL, signal_main, &sc) || start_threads(srv) < 0) {
     tsd_logf(&srv->log, TSD_ERROR, "cannot start threads");
     goto out; /* exit(1) below ends any thread already started */
@@ -301,7 +312,7 @@ int main(int argc, char **argv) {
 out:
   if (status != 0) {
     fflush(stderr);
-    exit(1); /* threads may be running: do not tear down under them */
+    exit(status); /* threads may be running: do not tear down under them */
   }
   dds_return_t rc = dds_delete(srv->pp);
   if (rc < 0)

@@ -149,7 +149,7 @@ int main(int argc, char **argv) {
   tsdc_session s;
   /* Open on the real bench so the session waits for that server, then
    * send whatever bench id the test asked for. */
-  if (tsdc_session_open(&s, domain, "bench-1", "rawpub", TSDC_USE_SUBMIT, err, sizeof err) < 0) {
+  if (tsdc_session_open(&s, domain, "bench-1", "rawpub", TSDC_USE_SUBMIT, NULL, err, sizeof err) < 0) {
     fprintf(stderr, "rawpub: %s\n", err);
     return 2;
   }

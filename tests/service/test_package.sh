@@ -29,6 +29,8 @@ for f in usr/sbin/trishaked usr/bin/trishake usr/bin/trishake-fastdds; do
   [ -x "$ROOT/$f" ] || fail "/$f missing or not executable"
   ! ldd "$ROOT/$f" | grep -q 'not found' || fail "/$f: $(ldd "$ROOT/$f" | grep 'not found')"
 done
+[ -x "$ROOT/usr/bin/trishake-make-pki" ] || fail "/usr/bin/trishake-make-pki missing or not executable"
+grep -q "openssl" "$WORK/control/control" || fail "the package does not depend on openssl"
 for f in etc/trishake/trishaked.json usr/share/trishake/robots/paper-3prr.json \
     usr/share/trishake/cyclonedds-loopback.xml usr/share/trishake/cyclonedds-multicast.xml \
     usr/share/trishake/cyclonedds-unicast.xml "usr/lib/systemd/system/trishaked@.service"; do

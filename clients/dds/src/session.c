@@ -60,16 +60,24 @@ void tsdc_make_id(tsdc_session *s, char *buf, size_t size) {
            (unsigned long)ts.tv_sec & 0xfffffffful, (unsigned long)(ts.tv_nsec / 10000) & 0xfffff);
 }
 
+static dds_entity_t topic(tsdc_session *s, tsw_topic t);
+
 static dds_entity_t make_reader(tsdc_session *s, dds_entity_t parent, tsw_topic t) {
+  dds_entity_t tp = topic(s, t);
+  if (tp < 0)
+    return tp;
   dds_qos_t *q = tsw_reader_qos(t);
-  dds_entity_t r = dds_create_reader(parent, s->topics[t], q, NULL);
+  dds_entity_t r = dds_create_reader(parent, tp, q, NULL);
   dds_delete_qos(q);
   return r;
 }
 
 static dds_entity_t make_writer(tsdc_session *s, tsw_topic t) {
+  dds_entity_t tp = topic(s, t);
+  if (tp < 0)
+    return tp;
   dds_qos_t *q = tsw_writer_qos(t, false);
-  dds_entity_t w = dds_create_writer(s->pp, s->topics[t], q, NULL);
+  dds_entity_t w = dds_create_writer(s->pub, tp, q, NULL);
   dds_delete_qos(q);
   return w;
 }
@@ -78,14 +86,48 @@ static dds_entity_t make_writer(tsdc_session *s, tsw_topic t) {
   do {                                                                                            \
     dds_return_t rc_ = (expr);                                                                    \
     if (rc_ < 0) {                                                                                \
-      tsdc_fail(err, err_size, "%s: %s", what, dds_strretcode(rc_));                              \
+      tsdc_fail(err, err_size, "%s: %s%s", what, dds_strretcode(rc_),                             \
+                rc_ == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY                                        \
+                    ? " (the permissions of --secure do not grant it)"                             \
+                    : "");                                                                         \
       tsdc_session_close(s);                                                                      \
       return -1;                                                                                  \
     }                                                                                             \
   } while (0)
 
+/* The participant, secure when `secure_dir` is set: its own QoS, and the
+ * writers of requests and controls in the bench's partition (README.md,
+ * "Security"). */
+static int participant(tsdc_session *s, uint32_t domain, const char *secure_dir, char *err,
+                       size_t err_size) {
+  s->pp = tsw_participant_create(domain, secure_dir, err, err_size);
+  if (s->pp < 0)
+    return -1;
+  s->pub = s->pp;
+  if (secure_dir && secure_dir[0]) {
+    dds_qos_t *pq = tsw_bench_partition_qos(s->bench_id);
+    s->pub = dds_create_publisher(s->pp, pq, NULL);
+    dds_delete_qos(pq);
+    if (s->pub < 0) {
+      tsdc_fail(err, err_size, "creating the bench-partition publisher: %s",
+                dds_strretcode(s->pub));
+      return -1;
+    }
+  }
+  return 0;
+}
+
+/* Topic t, created on first use: a secure participant may create only the
+ * topics its permissions name (a monitor has no ProfileRequest). */
+static dds_entity_t topic(tsdc_session *s, tsw_topic t) {
+  if (s->topics[t] <= 0)
+    s->topics[t] = tsw_topic_create(s->pp, t);
+  return s->topics[t];
+}
+
 int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
-                      const char *client_kind, unsigned use, char *err, size_t err_size) {
+                      const char *client_kind, unsigned use, const char *secure_dir, char *err,
+                      size_t err_size) {
   memset(s, 0, sizeof *s);
   if (!bench_id || !bench_id[0] || strlen(bench_id) >= TSDC_ID_MAX) {
     tsdc_fail(err, err_size, "--bench: must be 1 to %d bytes", TSDC_ID_MAX - 1);
@@ -104,8 +146,10 @@ int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
     snprintf(s->reply_partition, sizeof s->reply_partition, "%s%s", TSW_REPLY_PARTITION_PREFIX,
              id);
   }
-  TRY(s->pp = dds_create_participant(domain, NULL, NULL), "creating a DDS participant");
-  TRY(tsw_topics_create(s->pp, s->topics), "creating topics");
+  if (participant(s, domain, secure_dir, err, err_size) < 0) {
+    tsdc_session_close(s);
+    return -1;
+  }
   dds_qos_t *sq = tsw_subscriber_qos(s->reply_partition);
   s->sub = dds_create_subscriber(s->pp, sq, NULL);
   dds_delete_qos(sq);

@@ -95,6 +95,13 @@ int net_option(const char *cmd, NetOptions *o, int opt_id, const char *arg) {
     }
     error(cmd, "--bench: must be 1 to %zu bytes", id_max - 1);
     return TSC_EXIT_USAGE;
+  case OPT_SECURE:
+    if (*arg) {
+      o->secure_dir = arg;
+      return TSC_EXIT_OK;
+    }
+    error(cmd, "--secure: needs a credentials directory");
+    return TSC_EXIT_USAGE;
   case OPT_TIMEOUT:
     o->timeout_given = true;
     return parse_seconds(cmd, "--timeout", arg, 0.001, &o->timeout_s) ? TSC_EXIT_OK

@@ -48,6 +48,7 @@ struct NetOptions {
   std::string bench_id = "bench-1";
   double timeout_s = 10.0;
   bool bench_given = false, timeout_given = false;
+  std::string secure_dir; // DDS Security credentials; empty: not secure
 };
 
 // getopt_long ids of the shared long options, above the profile options of
@@ -56,19 +57,23 @@ enum : int {
   OPT_DOMAIN = 0x200,
   OPT_BENCH,
   OPT_TIMEOUT,
+  OPT_SECURE,
   OPT_FIRST_FREE
 };
 
 // Entries of a command's getopt_long table and help for --domain and --bench.
 #define TSF_NET_LONG_OPTIONS                                                                      \
-  {"domain", required_argument, nullptr, tsf::OPT_DOMAIN}, {                                      \
-    "bench", required_argument, nullptr, tsf::OPT_BENCH                                           \
+  {"domain", required_argument, nullptr, tsf::OPT_DOMAIN},                                        \
+      {"bench", required_argument, nullptr, tsf::OPT_BENCH}, {                                    \
+    "secure", required_argument, nullptr, tsf::OPT_SECURE                                         \
   }
 #define TSF_NET_HELP                                                                              \
   "  --domain N        DDS domain id (default 0)\n"                                                \
-  "  --bench ID        bench id (default bench-1)\n"
+  "  --bench ID        bench id (default bench-1)\n"                                               \
+  "  --secure DIR      DDS Security: this client's credentials (trishake-make-pki\n"               \
+  "                    PKI/operator or PKI/monitor; see README.md, \"Security\")\n"
 
-// Applies --domain/--bench/--timeout. Returns TSC_EXIT_OK or TSC_EXIT_USAGE
+// Applies --domain/--bench/--timeout/--secure. Returns TSC_EXIT_OK or TSC_EXIT_USAGE
 // (message printed).
 int net_option(const char *cmd, NetOptions *o, int opt_id, const char *arg);
 

@@ -13,7 +13,7 @@ static const char *const abort_cmd = "abort";
 enum { OPT_REQUEST = OPT_FIRST_FREE };
 
 static const char abort_help[] =
-    "usage: trishake-fastdds abort [--bench ID] [--domain N] [--request ID] [--timeout S]\n"
+    "usage: trishake-fastdds abort [--bench ID] [--domain N] [--secure DIR] [--request ID] [--timeout S]\n"
     "\n"
     "`trishake abort` over Fast DDS: aborts request ID on the bench (running, queued\n"
     "or predicting), or every request on it without --request. A running motion\n"
@@ -29,15 +29,16 @@ static const char abort_help[] =
 
 static int abort_request(const NetOptions &net, const std::string &request, StopSignal &stop) {
   Identity who("fastdds-abort");
-  Session session(net.domain_id, who.client_name(), stop);
+  Session session(net, who.client_name(), stop);
   Servers servers(session);
   Controller control(session, who);
   const auto deadline = deadline_in(net.timeout_s);
   // The daemon's control reader must have matched our writer, or the
   // (volatile) control is lost.
   if (!servers.wait_for(net.bench_id, deadline, [&control] { return control.matched(); })) {
-    error(abort_cmd, "no server for bench \"%s\" answered within %g s", net.bench_id.c_str(),
-          net.timeout_s);
+    error(abort_cmd, "no server for bench \"%s\" answered within %g s%s", net.bench_id.c_str(),
+          net.timeout_s,
+          session.no_server_hint().c_str());
     return TSC_EXIT_TIMEOUT;
   }
   const std::string control_id = control.send_abort(net.bench_id, request);

@@ -26,7 +26,7 @@ enum {
 };
 
 static const char bench_help[] =
-    "usage: trishake-fastdds bench [--domain N] [--bench ID] [--requests N]\n"
+    "usage: trishake-fastdds bench [--domain N] [--bench ID] [--secure DIR] [--requests N]\n"
     "                              [--latency-duration S] [--latency-rate HZ]\n"
     "                              [--throughput-duration S] [--throughput-rate HZ]\n"
     "                              [--timeout S]\n"
@@ -105,11 +105,12 @@ static bool predict(Submitter &sub, Identity &who, const BenchOptions &o, const 
 
 static int bench(const BenchOptions &o, StopSignal &stop) {
   Identity who("fastdds-bench");
-  Session session(o.net.domain_id, who.client_name(), stop);
+  Session session(o.net, who.client_name(), stop);
   Submitter sub(session, who);
   if (!sub.connect(o.net.bench_id, deadline_in(o.net.timeout_s))) {
-    error(bench_cmd, "no server for bench \"%s\" answered within %g s", o.net.bench_id.c_str(),
-          o.net.timeout_s);
+    error(bench_cmd, "no server for bench \"%s\" answered within %g s%s", o.net.bench_id.c_str(),
+          o.net.timeout_s,
+          session.no_server_hint().c_str());
     return TSC_EXIT_TIMEOUT;
   }
   if (o.requests > 0) {

@@ -22,7 +22,7 @@ enum { OPT_DURATION = OPT_FIRST_FREE, OPT_CSV, OPT_EVERY };
   "tau1_N,tau2_N,tau3_N,state,reason,status_seq,message\n"
 
 static const char monitor_help[] =
-    "usage: trishake-fastdds monitor [--bench ID] [--domain N] [--duration S] [--every S]\n"
+    "usage: trishake-fastdds monitor [--bench ID] [--domain N] [--secure DIR] [--duration S] [--every S]\n"
     "                                [--csv]\n"
     "\n"
     "`trishake monitor` over Fast DDS: follows a bench: its state (as the daemon\n"
@@ -147,7 +147,7 @@ private:
 
 static int monitor(const NetOptions &net, double duration_s, bool csv, double every_s,
                    StopSignal &stop) {
-  Session session(net.domain_id, "trishake-fastdds-monitor", stop);
+  Session session(net, "trishake-fastdds-monitor", stop);
   eprosima::fastdds::dds::DataReader *info_reader = session.reader(Topic::server_info);
   eprosima::fastdds::dds::DataReader *status_reader = session.reader(Topic::status);
   eprosima::fastdds::dds::DataReader *state_reader = session.reader(Topic::bench_state);

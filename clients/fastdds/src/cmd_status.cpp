@@ -14,7 +14,7 @@ static const char *const status_cmd = "status";
 enum { OPT_WAIT = OPT_FIRST_FREE };
 
 static const char status_help[] =
-    "usage: trishake-fastdds status [--domain N] [--bench ID] [--wait S]\n"
+    "usage: trishake-fastdds status [--domain N] [--bench ID] [--secure DIR] [--wait S]\n"
     "\n"
     "`trishake status` over Fast DDS: lists the trishake daemons on the domain:\n"
     "bench, host, pid, version, start time, block size, lead time, queue length and\n"
@@ -54,7 +54,7 @@ static size_t count(const Servers &servers, const std::string &bench) {
 }
 
 static int status(const NetOptions &net, double wait_s, StopSignal &stop) {
-  Session session(net.domain_id, "trishake-fastdds-status", stop);
+  Session session(net, "trishake-fastdds-status", stop);
   Servers servers(session);
   const std::string bench = net.bench_given ? net.bench_id : "";
   // Without --wait: listen a second, so that every daemon has time to be

@@ -19,8 +19,8 @@ static const char submit_help[] =
     "usage: trishake-fastdds submit [--profile NAME] [--x SPEC]... [--y SPEC]...\n"
     "                               [--theta SPEC]... [--rate HZ] [--duration S]\n"
     "                               [--ramp S] [--mode predict|run] [--bench ID]\n"
-    "                               [--domain N] [--timeout S] [--request-id ID]\n"
-    "                               [--out FILE|-]\n"
+    "                               [--domain N] [--secure DIR] [--timeout S]\n"
+    "                               [--request-id ID] [--out FILE|-]\n"
     "\n"
     "`trishake submit` over Fast DDS: sends a profile to the trishake daemon serving\n"
     "--bench and writes the commands and forces it returns, one CSV row per sample,\n"
@@ -128,7 +128,7 @@ static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSi
   const double timeout_s = o.net.timeout_given ? o.net.timeout_s : 30.0 + view.profile.duration_s;
   const auto t0 = Clock::now();
   Identity who("fastdds-submit");
-  Session session(o.net.domain_id, who.client_name(), stop);
+  Session session(o.net, who.client_name(), stop);
   Submitter submitter(session, who);
   const double connect_s = timeout_s < 10.0 ? timeout_s : 10.0;
   if (!submitter.connect(o.net.bench_id, deadline_in(connect_s))) {
@@ -136,8 +136,9 @@ static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSi
       error(submit_cmd, "interrupted before anything was sent");
       return TSC_EXIT_ABORTED;
     }
-    error(submit_cmd, "no server for bench \"%s\" answered within %g s", o.net.bench_id.c_str(),
-          connect_s);
+    error(submit_cmd, "no server for bench \"%s\" answered within %g s%s", o.net.bench_id.c_str(),
+          connect_s,
+          session.no_server_hint().c_str());
     return TSC_EXIT_TIMEOUT;
   }
   tsc_output out;

@@ -18,7 +18,7 @@ int run_command(const CommandLine &cl, int argc, char **argv, NetOptions *net,
       return std::fputs(cl.help, stdout) < 0 ? TSC_EXIT_ERROR : TSC_EXIT_OK;
     if (c == '?' || c == ':')
       return bad_option(cl.name, c, argv);
-    if (net && (c == OPT_DOMAIN || c == OPT_BENCH || c == OPT_TIMEOUT))
+    if (net && (c == OPT_DOMAIN || c == OPT_BENCH || c == OPT_TIMEOUT || c == OPT_SECURE))
       st = net_option(cl.name, net, c, optarg);
     else
       st = option(c, optarg);

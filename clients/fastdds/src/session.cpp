@@ -1,7 +1,12 @@
 #include "session.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <climits>
 #include <cstdlib>
+#include <cstring>
+
+#include <unistd.h>
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/StatusMask.hpp>
@@ -53,6 +58,33 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// The standard DDS Security properties of Fast DDS's builtin plugins, the
+// files as tools/trishake-make-pki lays them out (Fast DDS wants file://
+// URIs with an absolute path).
+static void add_security(dds::DomainParticipantQos &q, const std::string &dir) {
+  char abs[PATH_MAX];
+  if (!realpath(dir.c_str(), abs))
+    throw DdsError("--secure " + dir + ": " + std::strerror(errno));
+  static const char *const files[][2] = {
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", "identity_ca.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", "cert.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", "key.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", "permissions_ca.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.governance", "governance.p7s"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", "permissions.p7s"},
+  };
+  auto &props = q.properties().properties();
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  for (const auto &f : files) {
+    const std::string path = std::string(abs) + "/" + f[1];
+    if (access(path.c_str(), R_OK) != 0)
+      throw DdsError("--secure: " + path + ": " + std::strerror(errno));
+    props.emplace_back(f[0], "file://" + path);
+  }
+}
+
 static dds::DomainParticipantQos participant_qos(const std::string &name) {
   dds::DomainParticipantFactory *f = dds::DomainParticipantFactory::get_instance();
   // Reads $FASTRTPS_DEFAULT_PROFILES_FILE (and ./DEFAULT_FASTRTPS_PROFILES.xml).
@@ -73,14 +105,24 @@ static dds::DomainParticipantQos participant_qos(const std::string &name) {
   return q;
 }
 
-Session::Session(uint32_t domain_id, const std::string &participant_name, StopSignal &stop)
+Session::Session(const NetOptions &net, const std::string &participant_name, StopSignal &stop)
     : stop_(stop) {
   dds::DomainParticipantFactory *f = dds::DomainParticipantFactory::get_instance();
-  participant_ = created(f->create_participant(domain_id, participant_qos(participant_name)),
-                         "DomainParticipantFactory::create_participant");
+  dds::DomainParticipantQos pq = participant_qos(participant_name);
+  dds::PublisherQos wq = dds::PUBLISHER_QOS_DEFAULT;
+  if (!net.secure_dir.empty()) {
+    add_security(pq, net.secure_dir);
+    secure_ = true;
+    wq.partition().push_back((bench_partition_prefix + net.bench_id).c_str());
+  }
+  participant_ = f->create_participant(net.domain_id, pq);
+  if (!participant_ && !net.secure_dir.empty())
+    throw DdsError("--secure " + net.secure_dir +
+                   ": the DDS Security plugins refused these credentials (Fast DDS's log "
+                   "above says why)");
+  participant_ = created(participant_, "DomainParticipantFactory::create_participant");
   try {
-    publisher_ = created(participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT),
-                         "DomainParticipant::create_publisher");
+    publisher_ = created(participant_->create_publisher(wq), "DomainParticipant::create_publisher");
     check(waitset_.attach_condition(stop_.guard()), "WaitSet::attach_condition(guard)");
     guard_attached_ = true;
   } catch (...) {
@@ -100,6 +142,23 @@ Session::~Session() {
   report(participant_->delete_contained_entities(), "DomainParticipant::delete_contained_entities");
   report(dds::DomainParticipantFactory::get_instance()->delete_participant(participant_),
          "DomainParticipantFactory::delete_participant");
+}
+
+std::string Session::guid_prefix() const {
+  std::string hex;
+  for (auto b : participant_->guid().guidPrefix.value)
+    hex += format("%02x", static_cast<unsigned>(b));
+  return hex;
+}
+
+std::string Session::no_server_hint() const {
+  if (!secure_)
+    return "";
+  return "; secure, a Cyclone daemon authenticates a Fast DDS client only when the daemon's "
+         "participant GUID is the lower (it starts the handshake; the other way Cyclone logs "
+         "'Begin handshake reply failed'): this client's GUID is " +
+         guid_prefix() +
+         ", the daemon logs its own at start; trishake-make-pki gives daemons the lowest";
 }
 
 dds::Topic *Session::topic(Topic t) {

@@ -46,7 +46,10 @@ public:
   // by $TRISHAKE_FASTDDS_PROFILE (default "trishake") when the profiles
   // loaded from $FASTRTPS_DEFAULT_PROFILES_FILE hold it, else Fast DDS's
   // default participant QoS (which an XML default profile may set).
-  Session(uint32_t domain_id, const std::string &participant_name, StopSignal &stop);
+  // With net.secure_dir, the participant is secure (DDS Security builtin
+  // plugins, credentials from that directory) and writes requests and
+  // controls in the bench's partition (README.md, "Security").
+  Session(const NetOptions &net, const std::string &participant_name, StopSignal &stop);
   ~Session();
   Session(const Session &) = delete;
   Session &operator=(const Session &) = delete;
@@ -70,6 +73,15 @@ public:
 
   bool stop_requested() const { return stop_.requested(); }
 
+  // This participant's GUID prefix in hex (for messages about the secure
+  // handshake order).
+  std::string guid_prefix() const;
+
+  // What to add to a "no server answered" message: empty when not secure;
+  // secure, the one handshake order Fast DDS 2.9.1 and Cyclone DDS 0.10.2
+  // complete (README.md, "Security"), with this participant's GUID.
+  std::string no_server_hint() const;
+
 private:
   eprosima::fastdds::dds::Topic *topic(Topic t);
   eprosima::fastdds::dds::Subscriber *subscriber(const std::string &partition);
@@ -81,6 +93,7 @@ private:
   std::map<std::string, eprosima::fastdds::dds::Subscriber *> subscribers_;
   std::vector<eprosima::fastdds::dds::Condition *> attached_;
   bool guard_attached_ = false;
+  bool secure_ = false;
   eprosima::fastdds::dds::WaitSet waitset_;
 };
 

@@ -36,6 +36,9 @@ eprosima::fastdds::dds::TypeSupport topic_type(Topic t);
 
 // Prefix of a client's own reply partition (TSW_REPLY_PARTITION_PREFIX).
 constexpr const char *reply_partition_prefix = "trishake.reply.";
+// Secure mode: requests and controls travel in this partition + bench id
+// (TSW_BENCH_PARTITION_PREFIX of idl/include/trishake/wire.h).
+constexpr const char *bench_partition_prefix = "trishake.bench.";
 
 // QoS of this client's writers (request, control) and readers (all other
 // topics), matching what the daemon offers and requests.

@@ -38,6 +38,9 @@ typedef enum tsw_topic {
 const char *tsw_topic_name(tsw_topic t);
 const dds_topic_descriptor_t *tsw_topic_desc(tsw_topic t);
 
+/* Creates topic t on participant `pp`: the topic or a negative DDS code. */
+dds_entity_t tsw_topic_create(dds_entity_t pp, tsw_topic t);
+
 /* Creates all topics on participant `pp` into topics[]. Returns 0 or a
  * negative DDS return code (topics already created are left to the
  * participant's deletion). */
@@ -65,6 +68,41 @@ dds_qos_t *tsw_reader_qos(tsw_topic t);
 dds_qos_t *tsw_subscriber_qos(const char *reply_partition);
 /* A publisher QoS in exactly one partition (NULL or "": the default). */
 dds_qos_t *tsw_publisher_qos(const char *partition);
+
+/* ------------------------------------------------------------------ */
+/* DDS Security (README.md, "Security")                                 */
+
+/* The files of a --secure directory, as tools/trishake-make-pki makes them. */
+typedef enum tsw_sec_file {
+  TSW_SEC_IDENTITY_CA = 0, /* identity_ca.pem: the CA of every identity of the domain */
+  TSW_SEC_CERT,            /* cert.pem: this participant's identity certificate */
+  TSW_SEC_KEY,             /* key.pem: its private key */
+  TSW_SEC_PERMISSIONS_CA,  /* permissions_ca.pem: signs governance and permissions */
+  TSW_SEC_GOVERNANCE,      /* governance.p7s: the domain's rules, signed */
+  TSW_SEC_PERMISSIONS,     /* permissions.p7s: this identity's grants, signed */
+  TSW_SEC_NFILES
+} tsw_sec_file;
+
+/* Checks the credentials in `dir`: every file there and readable, the
+ * certificate signed by the identity CA and valid now, the key its key,
+ * governance and permissions signed by the permissions CA. Returns 0, or
+ * -1 with err naming the file and what is wrong with it. */
+int tsw_security_check(const char *dir, char *err, size_t err_size);
+
+/* A participant on `domain`: plain for secure_dir NULL or "", else secure
+ * with the (checked) credentials of secure_dir as Cyclone's dds.sec.*
+ * participant QoS properties (its builtin authentication, access-control
+ * and crypto plugins). Returns it, or a negative DDS code with err saying
+ * which file is wrong or that the plugins refused the credentials. */
+dds_entity_t tsw_participant_create(uint32_t domain, const char *secure_dir, char *err,
+                                    size_t err_size);
+
+/* In secure mode requests and controls travel in the bench's partition
+ * (trishake.bench.<bench id>), so that permissions can grant an operator
+ * its benches (README.md, "Security"): the QoS of the publisher (clients)
+ * or subscriber (daemon) of them, in that partition alone. */
+#define TSW_BENCH_PARTITION_PREFIX "trishake.bench."
+dds_qos_t *tsw_bench_partition_qos(const char *bench_id);
 
 /* Text of a DDS return code for messages. */
 const char *tsw_strret(dds_return_t rc);

@@ -37,16 +37,19 @@ typedef struct tsdc_session {
   char client_name[TSDC_ID_MAX];
   char reply_partition[TSDC_ID_MAX];
   dds_entity_t pp, topics[TSW_NTOPICS], sub;
+  dds_entity_t pub; /* of the request and control writers: pp, or the bench partition's */
   dds_entity_t wr_request, wr_control;
   dds_entity_t rd_status, rd_cmd, rd_force, rd_state, rd_info, rd_reply;
   unsigned id_counter;
 } tsdc_session;
 
 /* Opens a session on `domain` for bench `bench_id`; `client_kind` names the
- * client in its client_name ("submit" -> "trishake-submit@host:pid").
- * Returns 0 or -1 with err. */
+ * client in its client_name ("submit" -> "trishake-submit@host:pid");
+ * `secure_dir` (NULL or "": none) holds DDS Security credentials (README.md,
+ * "Security"). Returns 0 or -1 with err. */
 int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
-                      const char *client_kind, unsigned use, char *err, size_t err_size);
+                      const char *client_kind, unsigned use, const char *secure_dir, char *err,
+                      size_t err_size);
 /* Deletes the participant (and everything in it). */
 void tsdc_session_close(tsdc_session *s);
 
