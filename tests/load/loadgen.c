@@ -128,7 +128,8 @@ int main(int argc, char **argv) {
     return 1;
   }
   tsdc_session s;
-  if (tsdc_session_open(&s, domain, "bench-1", "loadgen", TSDC_USE_SUBMIT, err, sizeof err) < 0) {
+  if (tsdc_session_open(&s, domain, "bench-1", "loadgen", TSDC_USE_SUBMIT, NULL, err,
+                        sizeof err) < 0) {
     fprintf(stderr, "loadgen %u: %s\n", index, err);
     return 1;
   }
