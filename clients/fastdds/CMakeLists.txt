@@ -49,6 +49,7 @@ add_executable(trishake-fastdds
   src/control.cpp
   src/blocks.cpp
   src/submit.cpp
+  src/record.cpp
   src/cmd_submit.cpp
   src/cmd_monitor.cpp
   src/cmd_status.cpp
@@ -57,9 +58,12 @@ add_executable(trishake-fastdds
 )
 # trishake_client (C, no DDS): the profile options, the CSV writer and the
 # output file that `trishake predict` uses, so that both write the same
-# bytes; trishake_model for the summary's limits.
+# bytes; trishake_model for the summary's limits; trishake_client_records
+# (C, no DDS): the record options, reading, processing and scaling of
+# `trishake predict --record`, so that a record plays the same on both.
 target_link_libraries(trishake-fastdds PRIVATE trishake_fastdds_types trishake_client
-                                               trishake_model Threads::Threads)
+                                               trishake_client_records trishake_model
+                                               Threads::Threads)
 target_compile_definitions(trishake-fastdds PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}")
 # ISO C++17, as the tree is ISO C11 (no GNU extensions).
 set_target_properties(trishake-fastdds trishake_fastdds_types PROPERTIES CXX_EXTENSIONS OFF)

@@ -156,6 +156,10 @@ static int report(tsdc_outcome oc, const tsdc_submit_result *res, const sink *k,
     return res->n_violations > 0 ? TSC_EXIT_LIMIT : TSC_EXIT_OK;
   case TSDC_REJECTED:
   case TSDC_ABORTED:
+    if (!res->request_id[0]) { /* refused before anything was sent: err says why */
+      tsc_cli_error(cmd, "%s", err);
+      return tsc_dds_exit(oc);
+    }
     tsc_cli_error(cmd, "%s %s (%s): %s", res->request_id, tsw_state_name(res->state) + 4,
                   tsw_reason_name(res->reason) + 7, res->message);
     return tsc_dds_exit(oc);

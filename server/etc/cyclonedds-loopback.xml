@@ -26,6 +26,13 @@
       </Peers>
     </Discovery>
     <Internal>
+      <!-- 4 MB asked (net.core.rmem_max here; the kernel doubles it to
+           8 MB) instead of Cyclone's 1 MB: a request carrying a 60 s record
+           at 10 kHz is one 4.8 MB sample, which a Fast DDS client sends in
+           one burst of 64 KB fragments; with 1 MB the socket dropped every
+           fragment past the 31st, each loss then waits for the writer's
+           next heartbeat (3 s in Fast DDS). -->
+      <SocketReceiveBufferSize min="4MB"/>
       <Watermarks>
         <!-- Start every writer at the high watermark (500 kB, Cyclone's
              default) instead of growing to it from 30 kB: the daemon makes

@@ -1,19 +1,22 @@
 # Fast DDS interoperability tests: trishake-fastdds (clients/fastdds)
 # against trishaked (Cyclone DDS), beside the Cyclone client `trishake`.
 # Shell tests on the DDS tests' harness (tests/dds/harness.sh), each on its
-# own domain (81..), loopback only, with the shipped Fast DDS profile.
+# own domain (81..92), loopback only, with the shipped Fast DDS profile.
 find_program(TRISHAKE_SH sh REQUIRED)
 set(TSF_TEST_ENV
   "TRISHAKE_BIN=${CMAKE_BINARY_DIR}/bin"
   "TRISHAKE_TESTBIN=${CMAKE_BINARY_DIR}/tests"
   "TRISHAKE_CYCLONE_XML=${TRISHAKE_CYCLONE_LOOPBACK}"
-  "TRISHAKE_FASTDDS_XML=${PROJECT_SOURCE_DIR}/clients/fastdds/etc/fastdds-loopback.xml")
+  "TRISHAKE_FASTDDS_XML=${PROJECT_SOURCE_DIR}/clients/fastdds/etc/fastdds-loopback.xml"
+  # The shared El Centro record, read in place (as tests/records-cli does).
+  "TSF_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
 if(TRISHAKE_SANITIZE)
   # BenchState is best-effort: an instrumented Fast DDS monitor on a loaded
   # two-core host was seen to miss up to a fifth of the states of a run.
   list(APPEND TSF_TEST_ENV "TSF_STATE_LOSS_PCT=25")
 endif()
-foreach(t usage csv_identity monitors concurrent abort late_join interrupt bench_smoke)
+foreach(t usage csv_identity monitors concurrent abort late_join interrupt bench_smoke
+    record_usage record_sizes large_blocks)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
     add_test(NAME fastdds_${t} COMMAND ${TRISHAKE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
     set_tests_properties(fastdds_${t} PROPERTIES
@@ -22,4 +25,9 @@ foreach(t usage csv_identity monitors concurrent abort late_join interrupt bench
       # Runs are paced in real time: not alongside the other DDS tests.
       RESOURCE_LOCK trishake_dds)
   endif()
+endforeach()
+# A minute at 10 kHz, several times over (CSVs of 189 MB), also under the
+# sanitizers.
+foreach(t record_sizes large_blocks)
+  set_tests_properties(fastdds_${t} PROPERTIES TIMEOUT 600)
 endforeach()

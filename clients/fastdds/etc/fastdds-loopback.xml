@@ -14,7 +14,11 @@
        UDP anyway; trishake does not need it between Fast DDS processes).
      - 4 MB socket buffers (net.core.rmem_max / wmem_max here are 4194304):
        with the defaults a 1.6 MB sample from Cyclone took 0.8-1.6 s instead
-       of 10-30 ms. -->
+       of 10-30 ms. The other way, a request with a record (4.8 MB for 60 s
+       at 10 kHz) leaves in one burst of 64 KB fragments: the daemon's
+       Cyclone needs a receive buffer as large (SocketReceiveBufferSize in
+       server/etc/cyclonedds-loopback.xml), and trishake-fastdds turns off
+       the heartbeats piggybacked between them (README, "Large samples"). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>

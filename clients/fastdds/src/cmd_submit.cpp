@@ -3,11 +3,14 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "record.hpp"
 #include "submit.hpp"
+#include "trishake/client_record.h"
 
 namespace tsf {
 
@@ -20,7 +23,7 @@ static const char submit_help[] =
     "                               [--theta SPEC]... [--rate HZ] [--duration S]\n"
     "                               [--ramp S] [--mode predict|run] [--bench ID]\n"
     "                               [--domain N] [--timeout S] [--request-id ID]\n"
-    "                               [--out FILE|-]\n"
+    "                               [--record FILE [record options]] [--out FILE|-]\n"
     "\n"
     "`trishake submit` over Fast DDS: sends a profile to the trishake daemon serving\n"
     "--bench and writes the commands and forces it returns, one CSV row per sample,\n"
@@ -29,7 +32,8 @@ static const char submit_help[] =
     "or SIGTERM the request is aborted on the daemon before this program exits.\n"
     "Participant QoS: the Fast DDS XML profile \"trishake\" (or $TRISHAKE_FASTDDS_PROFILE)\n"
     "from $FASTRTPS_DEFAULT_PROFILES_FILE, else Fast DDS's defaults.\n"
-    "\n" TSC_PROFILE_HELP "\n"
+    "\n" TSC_PROFILE_HELP "\n" TSC_RECORD_HELP
+    "  (--scale auto fits to the robot and limits of the daemon's ServerInfo)\n\n"
     "Other options:\n"
     "  --mode MODE       predict or run (default predict)\n"
     TSF_NET_HELP
@@ -44,6 +48,7 @@ static const char submit_help[] =
 
 struct SubmitOptions {
   tsc_profile_args profile;
+  tsc_record_args record;
   NetOptions net;
   trishake::Mode mode = trishake::MODE_PREDICT;
   std::string request_id; // empty: a fresh one
@@ -72,7 +77,8 @@ static int submit_option(SubmitOptions *o, int id, const char *arg) {
     return TSC_EXIT_OK;
   default: {
     char err[256];
-    const int st = tsc_profile_opt(&o->profile, id, arg, err, sizeof err);
+    const int st = tsc_record_is_opt(id) ? tsc_record_opt(&o->record, id, arg, err, sizeof err)
+                                         : tsc_profile_opt(&o->profile, id, arg, err, sizeof err);
     if (st != TSC_EXIT_OK)
       error(submit_cmd, "%s", err);
     return st;
@@ -121,17 +127,65 @@ static int report(const Outcome &r, const std::string &request_id, bool progress
   return r.exit_status;
 }
 
-// Connects, submits, follows; commits the CSV only when the answer is
-// complete (an aborted run that ramped down is: its rows are what the bench
-// did, down to rest).
-static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSignal &stop) {
+// The loaded record until tsc_record_motion_bind takes it over.
+struct RecordFree {
+  void operator()(tsr_record *r) const { tsr_record_free(r); }
+};
+using RecordPtr = std::unique_ptr<tsr_record, RecordFree>;
+
+// The record as played (scaled, with its spline); freed on every way out.
+struct Motion {
+  tsc_record_motion m{};
+  Motion() = default;
+  Motion(const Motion &) = delete;
+  Motion &operator=(const Motion &) = delete;
+  ~Motion() { tsc_record_motion_free(&m); }
+};
+
+// Scales the loaded record (--scale: auto fits it to the robot and limits
+// the daemon describes in its ServerInfo) and binds it to *v, as `trishake
+// submit` does; says the scale on stderr. A record longer than the daemon
+// plays is refused here, before anything is sent (exit 5, as the C client).
+static int bind_record(const trishake::ServerInfo &info, const SubmitOptions &o, RecordPtr disp,
+                       tsc_profile_view *v, Motion *motion) {
+  const tsk_robot robot = robot_from_wire(info.robot());
+  tsk_model model;
+  tsk_diag diag{};
+  if (tsk_model_init(&model, &robot, &diag) != TSK_OK) {
+    error(submit_cmd, "the robot of bench \"%s\" (its ServerInfo): %s", info.bench_id().c_str(),
+          diag.msg);
+    return TSC_EXIT_ERROR;
+  }
+  char err[512];
+  const int st =
+      tsc_record_motion_bind(&motion->m, &o.record, disp.release(), &model, v, err, sizeof err);
+  if (st != TSC_EXIT_OK) {
+    error(submit_cmd, "%s", err);
+    return st;
+  }
+  tsc_record_describe_scale(&motion->m, err, sizeof err);
+  (void)std::fprintf(stderr, "%s %s: %s: %s\n", program_name, submit_cmd, o.record.path, err);
+  std::string why;
+  if (!record_fits_daemon(info, motion->m.disp->n, &why)) {
+    error(submit_cmd, "%s", why.c_str());
+    return TSC_EXIT_REJECTED;
+  }
+  return TSC_EXIT_OK;
+}
+
+// Connects, scales the record if there is one, submits, follows; commits
+// the CSV only when the answer is complete (an aborted run that ramped down
+// is: its rows are what the bench did, down to rest).
+static int exchange(const SubmitOptions &o, tsc_profile_view view, RecordPtr disp,
+                    StopSignal &stop) {
   const double timeout_s = o.net.timeout_given ? o.net.timeout_s : 30.0 + view.profile.duration_s;
   const auto t0 = Clock::now();
   Identity who("fastdds-submit");
   Session session(o.net.domain_id, who.client_name(), stop);
   Submitter submitter(session, who);
   const double connect_s = timeout_s < 10.0 ? timeout_s : 10.0;
-  if (!submitter.connect(o.net.bench_id, deadline_in(connect_s))) {
+  const trishake::ServerInfo *info = submitter.connect(o.net.bench_id, deadline_in(connect_s));
+  if (!info) {
     if (stop.requested()) {
       error(submit_cmd, "interrupted before anything was sent");
       return TSC_EXIT_ABORTED;
@@ -139,6 +193,18 @@ static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSi
     error(submit_cmd, "no server for bench \"%s\" answered within %g s", o.net.bench_id.c_str(),
           connect_s);
     return TSC_EXIT_TIMEOUT;
+  }
+  Motion motion;
+  if (disp) {
+    const int bound = bind_record(*info, o, std::move(disp), &view, &motion);
+    if (bound != TSC_EXIT_OK)
+      return bound;
+    // A fit makes whole predictions (up to about a second): a signal
+    // during it need not reach the daemon.
+    if (stop.requested()) {
+      error(submit_cmd, "interrupted before anything was sent");
+      return TSC_EXIT_ABORTED;
+    }
   }
   tsc_output out;
   char err[256];
@@ -148,7 +214,8 @@ static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSi
     return st;
   }
   const std::string id = o.request_id.empty() ? who.next_id() : o.request_id;
-  const trishake::ProfileRequest rq = make_request(view, o.mode, o.net.bench_id, id, who);
+  const trishake::ProfileRequest rq =
+      make_request(view, o.mode, o.net.bench_id, id, who, motion.m.disp);
   const Submitter::Progress progress = progress_line();
   Outcome r;
   try {
@@ -173,6 +240,7 @@ static int exchange(const SubmitOptions &o, const tsc_profile_view &view, StopSi
 int cmd_submit(int argc, char **argv, StopSignal &stop) {
   static const struct option opts[] = {
       TSC_PROFILE_LONG_OPTIONS,
+      TSC_RECORD_LONG_OPTIONS,
       TSF_NET_LONG_OPTIONS,
       {"timeout", required_argument, nullptr, OPT_TIMEOUT},
       {"mode", required_argument, nullptr, OPT_MODE},
@@ -183,18 +251,27 @@ int cmd_submit(int argc, char **argv, StopSignal &stop) {
   };
   SubmitOptions o;
   tsc_profile_args_init(&o.profile);
+  tsc_record_args_init(&o.record);
   const int st = run_command(
       {submit_cmd, submit_help, opts, ":ho:"}, argc, argv, &o.net,
       [&](int id, const char *arg) { return submit_option(&o, id, arg); },
       [&] {
+        // The record is read and processed before anything talks to the
+        // network: a bad file is a usage error whether a daemon runs or not.
+        tsr_record *loaded = nullptr;
+        char err[512];
+        int checked = o.record.path
+                          ? tsc_record_load(&o.record, o.record.path, &loaded, err, sizeof err)
+                          : TSC_EXIT_OK;
+        RecordPtr disp(loaded);
         tsc_profile_view view;
-        char err[256];
-        const int checked = tsc_profile_args_view(&o.profile, &view, err, sizeof err);
+        if (checked == TSC_EXIT_OK)
+          checked = tsc_record_view(&o.profile, disp.get(), &view, err, sizeof err);
         if (checked != TSC_EXIT_OK) {
           error(submit_cmd, "%s", err);
           return checked;
         }
-        return exchange(o, view, stop);
+        return exchange(o, view, std::move(disp), stop);
       });
   tsc_profile_args_free(&o.profile);
   return st;

@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <vector>
 
+#include "record.hpp"
 
 namespace tsf {
 
@@ -26,7 +27,7 @@ static trishake::Axis wire_axis(const tsk_profile &p, int axis) {
 
 trishake::ProfileRequest make_request(const tsc_profile_view &view, trishake::Mode mode,
                                       const std::string &bench_id, const std::string &request_id,
-                                      const Identity &who) {
+                                      const Identity &who, const tsr_record *record) {
   trishake::ProfileRequest rq;
   rq.bench_id(bench_id);
   rq.request_id(request_id);
@@ -39,6 +40,8 @@ trishake::ProfileRequest make_request(const tsc_profile_view &view, trishake::Mo
   rq.x(wire_axis(view.profile, TSK_AXIS_X));
   rq.y(wire_axis(view.profile, TSK_AXIS_Y));
   // No record: its sequences stay empty and dt_s 0 ("no record").
+  if (record)
+    rq.record(wire_record(*record));
   rq.reply_partition(who.reply_partition());
   return rq;
 }
@@ -69,9 +72,9 @@ static constexpr uint64_t samples_per_pass = 8192;
 // Takes the statuses and about samples_per_pass samples' worth of blocks of
 // each topic into `results` and o->last_status (and the arrival of the
 // first block into o). Returns false on a protocol error in the blocks;
-// *more tells whether blocks may be left.
+// *more tells whether blocks may be left, *took whether any was taken.
 bool Submitter::drain(const trishake::ProfileRequest &rq, Results *results, Outcome *o,
-                      bool *more) {
+                      bool *more, bool *took) {
   std::optional<trishake::RequestStatus> *last = &o->last_status;
   trishake::RequestStatus st;
   while (take_next(status_, &st)) {
@@ -102,11 +105,16 @@ bool Submitter::drain(const trishake::ProfileRequest &rq, Results *results, Outc
       return false;
   }
   *more = commands >= samples_per_pass || forces >= samples_per_pass;
+  *took = commands + forces > 0;
   return true;
 }
 
 // Blocks may still be in flight when the final status arrives (they travel
-// on other topics, from other writers); this long they get to catch up.
+// on other topics, from other writers); this long after the final status
+// and after the last block taken they get to catch up. Counted from the
+// last block too: the daemon may finish a large prediction seconds before
+// this client has written the rows it already holds (seen: a 60 s, 10 kHz
+// record, REQ_DONE 2 s before the CSV was written, reported as lost).
 static constexpr double blocks_grace_s = 2.0;
 
 Outcome Submitter::run(const trishake::ProfileRequest &rq, std::FILE *out, double timeout_s,
@@ -118,15 +126,17 @@ Outcome Submitter::run(const trishake::ProfileRequest &rq, std::FILE *out, doubl
   check(request_->write(const_cast<trishake::ProfileRequest *>(&rq), dds::HANDLE_NIL),
         "DataWriter::write(ProfileRequest)");
   o.written_at = Clock::now();
-  Clock::time_point deadline = deadline_in(timeout_s), final_at{};
+  Clock::time_point deadline = deadline_in(timeout_s), final_at{}, block_at{};
   auto next_alive_check = deadline_in(0.5);
   bool aborting = false;
   uint64_t shown_samples = 0;
   uint32_t shown_seq = 0;
   for (;;) {
-    bool more = false;
-    const bool ok = drain(rq, &results, &o, &more);
+    bool more = false, took = false;
+    const bool ok = drain(rq, &results, &o, &more, &took);
     const auto now = Clock::now();
+    if (took)
+      block_at = now;
     o.samples = results.samples_written();
     o.complete = results.complete();
     if (progress && (o.samples != shown_samples || (last && last->status_seq() != shown_seq))) {
@@ -143,8 +153,8 @@ Outcome Submitter::run(const trishake::ProfileRequest &rq, std::FILE *out, doubl
     if (final && final_at == Clock::time_point{})
       final_at = now;
     const bool done = final && last->state() == trishake::REQ_DONE;
-    const bool grace_over =
-        final && now - final_at > std::chrono::duration<double>(blocks_grace_s);
+    const bool grace_over = final && now - std::max(final_at, block_at) >
+                                         std::chrono::duration<double>(blocks_grace_s);
     if (final && aborting && done && !results.complete()) {
       // Interrupted after the daemon had sent everything: stop printing
       // rows now rather than when the last one is written.

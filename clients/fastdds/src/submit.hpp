@@ -14,13 +14,17 @@
 #include "servers.hpp"
 #include "session.hpp"
 #include "trishake/client.h"
+#include "trishake/records.h"
 
 namespace tsf {
 
-// A request for `view` (the profile options of a command line).
+// A request for `view` (the profile options of a command line: its
+// harmonics, duration and ramp; not its motion source) and, when given, the
+// samples of `record` as ProfileRequest.record (the daemon builds the same
+// spline from them as the view's source was built from).
 trishake::ProfileRequest make_request(const tsc_profile_view &view, trishake::Mode mode,
                                       const std::string &bench_id, const std::string &request_id,
-                                      const Identity &who);
+                                      const Identity &who, const tsr_record *record = nullptr);
 
 // How one request ended.
 struct Outcome {
@@ -57,7 +61,8 @@ public:
               const Progress &progress = nullptr);
 
 private:
-  bool drain(const trishake::ProfileRequest &rq, Results *results, Outcome *o, bool *more);
+  bool drain(const trishake::ProfileRequest &rq, Results *results, Outcome *o, bool *more,
+             bool *took);
 
   Session &session_;
   Identity &who_;

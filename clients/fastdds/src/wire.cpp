@@ -96,6 +96,14 @@ dds::DataWriterQos writer_qos(Topic t) {
     q.resource_limits().max_instances = 100000;
     q.resource_limits().max_samples_per_instance = 1;
     q.resource_limits().max_samples = 100000;
+    // A record makes a request of several MB, sent as DATA_FRAGs. Fast DDS
+    // slips HEARTBEATs in between them; if the daemon's (volatile) reader
+    // has not yet heard a heartbeat of this writer, Cyclone takes the first
+    // one as the writer's starting point and drops the sample still being
+    // reassembled (seen in Cyclone's trace; measured: 2 of 16 requests of
+    // 4.8 MB never reached the daemon, with no datagram lost). Without the
+    // piggybacked heartbeats every fragment arrives before the next one.
+    q.reliable_writer_qos().disable_heartbeat_piggyback = true;
   }
   xcdr1(q.representation());
   return q;
