@@ -12,11 +12,13 @@ add_library(trishake_wire STATIC
   src/qos.c
   src/convert.c
   src/match.c
+  src/liveliness.c
 )
 # trishake_types is an INTERFACE library carrying the generated trishake.c:
 # linked PRIVATE here so that the descriptors are compiled once, into
 # trishake_wire, and not again into every program that links the wire.
 target_link_libraries(trishake_wire PRIVATE trishake_types)
 target_include_directories(trishake_wire PUBLIC include ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(trishake_wire PUBLIC CycloneDDS::ddsc trishake_model)
+find_package(Threads REQUIRED)
+target_link_libraries(trishake_wire PUBLIC CycloneDDS::ddsc trishake_model Threads::Threads)
 target_compile_definitions(trishake_wire PRIVATE _POSIX_C_SOURCE=200809L)

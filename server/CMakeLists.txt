@@ -19,6 +19,7 @@ add_executable(trishaked
   src/monitor.c
   src/control.c
   src/record_play.c
+  src/journal.c
 )
 # POSIX.1-2008: clock_nanosleep, sigwait, strsignal (the tree is strict C11).
 target_compile_definitions(trishaked PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)

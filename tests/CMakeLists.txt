@@ -14,7 +14,7 @@ endfunction()
 
 set(areas model io cli records records-cli fuzz)
 if(TRISHAKE_DDS)
-  list(APPEND areas dds fastdds service lab)
+  list(APPEND areas dds fastdds service lab faults)
 endif()
 foreach(area ${areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

@@ -48,7 +48,8 @@ static const char help[] =
     "  --csv             machine-readable output, see above\n"
     "  -h, --help        this help\n"
     "\n"
-    "Exit status: 0 done, 1 error, 2 bad input.\n";
+    "Exit status: 0 done, 1 error, 2 bad input, 7 the server of --bench went away (its\n"
+    "bench state stopped for 1 s, or 3 of its periods: it died or stopped).\n";
 
 typedef struct ctx {
   bool csv;

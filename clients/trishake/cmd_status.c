@@ -8,10 +8,11 @@
 
 static const char *const cmd = "status";
 
-enum { OPT_WAIT = TSC_DDS_OPT_FIRST_FREE, OPT_LONG };
+enum { OPT_WAIT = TSC_DDS_OPT_FIRST_FREE, OPT_LONG, OPT_REQUEST };
 
 static const char help[] =
     "usage: trishake status [--domain N] [--bench ID] [--wait S] [--long]\n"
+    "       trishake status [--domain N] [--bench ID] [--wait S] --request ID\n"
     "\n"
     "Lists the trishake daemons on the domain: bench, host, pid, version, start time,\n"
     "block size, lead time, queue length and limits (mm, N at this edge). Without\n"
@@ -21,11 +22,19 @@ static const char help[] =
     "state (from its BenchState: IDLE, RUNNING, RAMPING_DOWN, FAULT, ? if none came\n"
     "within 0.5 s) and its robot (sides, link length in mm, masses in kg); without it\n"
     "the line is the same as trishake-fastdds status prints.\n"
+    "\n"
+    "--request ID prints the newest status of request ID on the bench instead (the\n"
+    "durable status topic: live requests, the 256 most recently finished, and those a\n"
+    "restarted daemon reports interrupted): BENCH ID STATE REASON DONE/TOTAL client=NAME:\n"
+    "MESSAGE. It waits up to --wait S (default 1) for a final status; exit 0 when a\n"
+    "status was found, 7 when none.\n"
     "\n" TSC_DDS_HELP "  --wait S          wait up to S seconds for a server\n"
     "  --long            add the bench state and the robot to each line\n"
+    "  --request ID      the newest status of request ID\n"
     "  -h, --help        this help\n"
     "\n"
-    "Exit status: 0 at least one server listed, 2 bad input, 7 none found.\n";
+    "Exit status: 0 at least one server (or the request's status) found, 2 bad input,\n"
+    "7 none found.\n";
 
 enum { MAX_LISTED = 256 };
 
@@ -66,17 +75,41 @@ static void show(const tsdc_server_info *i, int mode) {
          r->slider_mass_kg, r->link_mass_kg, r->platform_mass_kg);
 }
 
+/* --request ID: one request's newest status. */
+static int show_request(const tsc_dds_target *target, const char *request_id, double wait_s) {
+  tsdc_session s;
+  int st = tsc_dds_open(cmd, target, TSDC_USE_MONITOR, &s);
+  if (st != TSC_EXIT_OK)
+    return st;
+  char err[256];
+  tsdc_request_state rs;
+  tsdc_outcome oc = tsdc_request_status(&s, request_id, wait_s > 0 ? wait_s : 1.0, &rs, err,
+                                        sizeof err);
+  tsdc_session_close(&s);
+  if (oc != TSDC_OK) {
+    tsc_cli_error(cmd, "%s", err);
+    return tsc_dds_exit(oc);
+  }
+  printf("%s %s %s %s %llu/%llu client=%s%s%s\n", target->bench, request_id,
+         tsw_state_name(rs.state), tsw_reason_name(rs.reason),
+         (unsigned long long)rs.samples_done, (unsigned long long)rs.samples_total,
+         rs.client_name, rs.message[0] ? ": " : "", rs.message);
+  return fflush(stdout) == 0 ? TSC_EXIT_OK : TSC_EXIT_ERROR;
+}
+
 int tsc_cmd_status(int argc, char **argv) {
   static const struct option longopts[] = {
       TSC_DDS_LONG_OPTIONS,
       {"wait", required_argument, NULL, OPT_WAIT},
       {"long", no_argument, NULL, OPT_LONG},
+      {"request", required_argument, NULL, OPT_REQUEST},
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
   };
   tsc_dds_target target;
   tsc_dds_target_init(&target);
   bool bench_given = false, long_form = false;
+  const char *request_id = NULL;
   double wait_s = 0;
   opterr = 0;
   int c;
@@ -99,10 +132,24 @@ int tsc_cmd_status(int argc, char **argv) {
       long_form = true;
       continue;
     }
+    if (c == OPT_REQUEST) {
+      if (!optarg[0] || strlen(optarg) >= TSDC_ID_MAX) {
+        tsc_cli_error(cmd, "--request: must be 1 to %d bytes", TSDC_ID_MAX - 1);
+        return TSC_EXIT_USAGE;
+      }
+      request_id = optarg;
+      continue;
+    }
     return tsc_cli_bad_option(cmd, c, argv);
   }
   if (tsc_dds_no_operands(cmd, argc, argv) != TSC_EXIT_OK)
     return TSC_EXIT_USAGE;
+  if (request_id && long_form) {
+    tsc_cli_error(cmd, "--request and --long do not go together");
+    return TSC_EXIT_USAGE;
+  }
+  if (request_id)
+    return show_request(&target, request_id, wait_s);
   tsdc_session s;
   static tsdc_server_info listed[MAX_LISTED];
   int st = tsc_dds_open(cmd, &target, TSDC_USE_INFO | (long_form ? TSDC_USE_MONITOR : 0), &s);

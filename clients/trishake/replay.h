@@ -103,9 +103,6 @@ tsdc_outcome tsc_replay_submit(tsdc_session *s, const tsc_replay_server *server,
                                const tsdc_callbacks *cb, tsdc_submit_result *res, char *err,
                                size_t err_size);
 
-/* True when the session's status reader has lost every daemon. */
-bool tsc_replay_daemon_gone(tsdc_session *s);
-
 /* ------------------------------------------------------------- progress */
 
 /* "\r[#####-----] 2/5 I-ELC180.AT2 41%" on stderr when ctx->progress. */

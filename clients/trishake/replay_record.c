@@ -138,7 +138,7 @@ static int tsc__submit_and_check(tsc_replay_ctx *ctx, const tsc_profile_view *v,
     tsc__fail(r, "%s", err[0] ? err : "incomplete answer");
   }
   /* The daemon gone ends the campaign: the next records would only wait. */
-  return oc == TSDC_TIMEOUT && tsc_replay_daemon_gone(ctx->session) ? -1 : 0;
+  return oc == TSDC_TIMEOUT && tsdc_server_gone(ctx->session) ? -1 : 0;
 }
 
 /* Output directory of the record; -1 with r->reason. */

@@ -79,9 +79,3 @@ tsdc_outcome tsc_replay_submit(tsdc_session *s, const tsc_replay_server *server,
   so.record = &rec;
   return tsdc_submit(s, &so, cb, res, err, err_size);
 }
-
-bool tsc_replay_daemon_gone(tsdc_session *s) {
-  dds_subscription_matched_status_t st;
-  return dds_get_subscription_matched_status(s->rd_status, &st) == DDS_RETCODE_OK &&
-         st.current_count == 0;
-}

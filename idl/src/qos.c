@@ -26,7 +26,7 @@ static dds_qos_t *reliable(int32_t depth, dds_durability_kind_t durability) {
   return q;
 }
 
-dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
+static dds_qos_t *writer_qos(tsw_topic t, bool keep_all) {
   switch (t) {
   case TSW_REQUEST:
   case TSW_CONTROL:
@@ -58,6 +58,23 @@ dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
     break;
   }
   return dds_create_qos();
+}
+
+dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
+  dds_qos_t *q = writer_qos(t, keep_all);
+  /* A client's writers offer liveliness with a short lease, asserted for
+   * its participant by tsw_liveliness_start: the daemon then knows within
+   * about TSW_WRITER_LEASE_MS that a submitter died (SIGKILL, a lost host),
+   * instead of at its participant's lease (10 s), and ramps its run down
+   * (server/README.md, "Faults"). The daemon's readers request nothing
+   * (AUTOMATIC, infinite), so a foreign writer without a lease still
+   * matches. The daemon's own writers offer none: clients know it has gone
+   * from its BenchState stream falling silent (tsdc_server_gone), which no
+   * liveliness lapse of a busy peer can fake. */
+  if (t == TSW_REQUEST || t == TSW_CONTROL)
+    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT,
+                        DDS_MSECS(TSW_WRITER_LEASE_MS));
+  return q;
 }
 
 dds_qos_t *tsw_reader_qos(tsw_topic t) {

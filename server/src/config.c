@@ -27,7 +27,14 @@ static double *limit_field(tsk_limits *l, int i) {
   return f[i];
 }
 
-typedef enum { K_U32, K_DOUBLE, K_STRING, K_LEVEL } kind;
+typedef enum { K_U32, K_DOUBLE, K_STRING, K_CHOICE } kind;
+
+/* "abort" / "continue" -> tsd_client_lost_policy; -1 for anything else. */
+static int parse_client_lost(const char *name) {
+  return strcmp(name, "abort") == 0      ? TSD_CLIENT_LOST_ABORT
+         : strcmp(name, "continue") == 0 ? TSD_CLIENT_LOST_CONTINUE
+                                         : -1;
+}
 
 /* One table drives the JSON keys, the flags and the range checks. */
 typedef struct setting {
@@ -39,8 +46,29 @@ typedef struct setting {
   const char *help;
 } setting;
 
+/* The names a K_CHOICE setting takes. */
+typedef struct choice {
+  const char *key;
+  int (*parse)(const char *name); /* name -> value, -1 if none */
+  const char *names;              /* for messages */
+} choice;
+
+static const choice choices[] = {
+    {"client_lost_policy", parse_client_lost, "abort or continue"},
+    {"log_level", tsd_log_parse_level, "error, warn, info or debug"},
+};
+
+static const choice *choice_of(const setting *s) {
+  for (size_t i = 0; i < sizeof choices / sizeof choices[0]; i++)
+    if (strcmp(choices[i].key, s->key) == 0)
+      return &choices[i];
+  return &choices[0]; /* unreachable: every K_CHOICE setting is listed */
+}
+
 #define OFF(f) offsetof(tsd_config, f)
-_Static_assert(TSD_ID_MAX <= sizeof((tsd_config *)0)->robot_file, "set_from_json's scratch buffer");
+_Static_assert(TSD_ID_MAX <= sizeof((tsd_config *)0)->robot_file &&
+                   sizeof((tsd_config *)0)->state_dir <= sizeof((tsd_config *)0)->robot_file,
+               "set_from_json's scratch buffer");
 static const setting settings[] = {
     {"domain_id", "--domain", K_U32, OFF(domain_id), 0, 232, "DDS domain id (default 0)"},
     {"bench_id", "--bench", K_STRING, OFF(bench_id), 1, TSD_ID_MAX, "bench id (default bench-1)"},
@@ -76,7 +104,13 @@ static const setting settings[] = {
      "threads of one prediction pass, 0 = one per online CPU (default 0)"},
     {"client_timeout_s", "--client-timeout", K_DOUBLE, OFF(client_timeout_s), 0.1, 3600,
      "a predict client that takes no data this long is dropped, s (default 10)"},
-    {"log_level", "--log-level", K_LEVEL, OFF(log_level), 0, 0,
+    {"client_lost_policy", "--client-lost-policy", K_CHOICE, OFF(client_lost_policy), 0, 0,
+     "a run whose client is lost (liveliness, ~1.3 s): abort (ramp down) or continue "
+     "(default abort)"},
+    {"state_dir", "--state-dir", K_STRING, OFF(state_dir), 0, 512,
+     "directory recording accepted requests, so a restart reports them; absolute, "
+     "\"\" = off (default off)"},
+    {"log_level", "--log-level", K_CHOICE, OFF(log_level), 0, 0,
      "error, warn, info or debug (default info)"},
 };
 enum { NSETTINGS = sizeof settings / sizeof settings[0] };
@@ -108,6 +142,7 @@ static void defaults(tsd_config *c) {
   c->cache_mb = 256;
   c->pass_threads = 0;
   c->client_timeout_s = 10;
+  c->client_lost_policy = TSD_CLIENT_LOST_ABORT;
   c->log_level = TSD_INFO;
   c->robot = tsk_robot_default();
 }
@@ -124,13 +159,13 @@ static int set_from_text(tsd_config *c, const setting *s, const char *text, char
     }
     snprintf(p, (size_t)s->max, "%s", text);
     return 0;
-  case K_LEVEL: {
-    int lv = tsd_log_parse_level(text);
-    if (lv < 0) {
-      snprintf(err, err_size, "%s: must be error, warn, info or debug, got \"%s\"", s->flag, text);
+  case K_CHOICE: {
+    int v = choice_of(s)->parse(text);
+    if (v < 0) {
+      snprintf(err, err_size, "%s: must be %s, got \"%s\"", s->flag, choice_of(s)->names, text);
       return -1;
     }
-    *(int *)p = lv;
+    *(int *)p = v;
     return 0;
   }
   case K_U32: {
@@ -174,14 +209,14 @@ static int set_from_json(tsd_config *c, const setting *s, tsio_json_ctx *jc, jso
     }
     return rc;
   }
-  case K_LEVEL: {
+  case K_CHOICE: {
     char name[16];
     int rc = tsio_json_get_string(jc, root, s->key, name, sizeof name, false);
     if (rc == 1) {
-      int lv = tsd_log_parse_level(name);
-      if (lv < 0)
-        return tsio_json_fail(jc, s->key, "must be error, warn, info or debug, got \"%s\"", name);
-      *(int *)p = lv;
+      int v = choice_of(s)->parse(name);
+      if (v < 0)
+        return tsio_json_fail(jc, s->key, "must be %s, got \"%s\"", choice_of(s)->names, name);
+      *(int *)p = v;
     }
     return rc;
   }
@@ -326,6 +361,10 @@ int tsd_config_from_args(tsd_config *cfg, int argc, char **argv, char *err, size
       *limit_field(&cfg->robot.limits, i) = lo.value[i];
   if (tsk_robot_validate(&cfg->robot, &diag) < 0) {
     snprintf(err, err_size, "robot: %s", diag.msg);
+    return -1;
+  }
+  if (cfg->state_dir[0] && cfg->state_dir[0] != '/') {
+    snprintf(err, err_size, "state_dir: must be an absolute path, got \"%s\"", cfg->state_dir);
     return -1;
   }
   if (2 * cfg->default_ramp_s > cfg->max_duration_s) {

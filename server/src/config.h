@@ -12,6 +12,13 @@
 
 #define TSD_ID_MAX 128 /* longest bench or request id, bytes */
 
+/* What a run does when its submitting client is lost (its request writer's
+ * liveliness lapsed, see server/README.md "Faults"). */
+typedef enum tsd_client_lost_policy {
+  TSD_CLIENT_LOST_ABORT = 0, /* ramp down to rest, REQ_FAILED / REASON_CLIENT_LOST */
+  TSD_CLIENT_LOST_CONTINUE   /* the run goes on to its end */
+} tsd_client_lost_policy;
+
 typedef struct tsd_config {
   uint32_t domain_id;
   char bench_id[TSD_ID_MAX];
@@ -31,6 +38,8 @@ typedef struct tsd_config {
   uint32_t cache_mb;        /* memory for keeping predictions between pass and delivery */
   uint32_t pass_threads;    /* threads of one prediction pass (0: one per online CPU) */
   double client_timeout_s;  /* a predict client that takes nothing this long is lost */
+  int client_lost_policy;   /* tsd_client_lost_policy */
+  char state_dir[512];      /* "" = no journal; else where accepted requests are recorded */
   int log_level;            /* tsd_level */
   tsk_robot robot;          /* robot file + limit overrides, validated */
 } tsd_config;

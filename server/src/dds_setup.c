@@ -1,5 +1,16 @@
 #include "dds_setup.h"
 
+/* The request reader's liveliness listener (a DDS thread): clients come and
+ * go all the time, only a lapse is news. */
+static void on_client_liveliness(void *ctx, bool lost, const dds_liveliness_changed_status_t *st) {
+  tsd_server *srv = ctx;
+  const bool lapsed = lost && st->not_alive_count_change > 0;
+  tsd_logf(&srv->log, lapsed ? TSD_INFO : TSD_DEBUG,
+           "a client's request writer %s (%u alive, %u not alive)",
+           lapsed ? "lost its liveliness" : lost ? "left" : "is alive",
+           (unsigned)st->alive_count, (unsigned)st->not_alive_count);
+}
+
 /* Logs and fails on a negative entity or return code. */
 #define CHECK(srv, expr, what)                                                                    \
   do {                                                                                            \
@@ -29,6 +40,11 @@ int tsd_dds_create(tsd_server *srv) {
   CHECK(srv, srv->pp, "creating the participant");
   CHECK(srv, tsw_topics_create(srv->pp, srv->topics), "creating topics");
   CHECK(srv, srv->rd_request = reader(srv, TSW_REQUEST), "creating the request reader");
+  /* A client that dies is known within about a lease (wire.h): the run
+   * thread and the predict workers ask srv->lost. */
+  srv->lost.on_change = on_client_liveliness;
+  srv->lost.ctx = srv;
+  CHECK(srv, tsw_lost_watch(srv->rd_request, &srv->lost), "watching the clients' liveliness");
   CHECK(srv, srv->rd_control = reader(srv, TSW_CONTROL), "creating the control reader");
   CHECK(srv, srv->wr_status = writer(srv, TSW_STATUS), "creating the status writer");
   CHECK(srv, srv->wr_cmd = writer(srv, TSW_COMMAND), "creating the command writer");

@@ -24,6 +24,7 @@
 #include "cache.h"
 #include "dds_setup.h"
 #include "dispatch.h"
+#include "journal.h"
 #include "monitor.h"
 #include "pass.h"
 #include "predict_worker.h"
@@ -268,8 +269,10 @@ int main(int argc, char **argv) {
     tsd_logf(&srv->log, TSD_ERROR, "out of resources at start-up");
     goto out;
   }
-  if (tsd_dds_create(srv) < 0)
+  if (tsd_journal_open(srv) < 0 || tsd_dds_create(srv) < 0)
     goto out;
+  /* Before serving: a client may ask about an interrupted request at once. */
+  tsd_journal_recover(srv);
   if (pthread_create(&srv->signals, NULL, signal_main, &sc) || start_threads(srv) < 0) {
     tsd_logf(&srv->log, TSD_ERROR, "cannot start threads");
     goto out; /* exit(1) below ends any thread already started */

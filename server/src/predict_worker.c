@@ -1,5 +1,6 @@
 #include "predict_worker.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,7 +17,7 @@ int tsd_wait_requester(tsd_server *srv, const tsd_request *r, const tsd_sink *si
   for (;;) {
     if (tsd_sink_reaches(srv, sink, r->requester))
       return 0;
-    if (tsd_now_s() > deadline)
+    if (tsd_now_s() > deadline || tsw_writer_lost(&srv->lost, r->requester, NULL))
       return -1;
     dds_sleepfor(DDS_MSECS(1)); /* discovery: milliseconds on loopback */
   }
@@ -58,7 +59,10 @@ static verdict write_with_flow_control(tsd_server *srv, tsd_request *r, dds_enti
       break;
     }
     ds->timeouts++;
-    if (tsw_writer_reaches_publisher(wr, srv->rd_request, r->requester) != 1 ||
+    /* A dead client stays matched until its participant's lease ends
+     * (10 s); its request writer's liveliness says so within ~1 s. */
+    if (tsw_writer_lost(&srv->lost, r->requester, NULL) ||
+        tsw_writer_reaches_publisher(wr, srv->rd_request, r->requester) != 1 ||
         tsd_now_s() > give_up) {
       v = STOP_CLIENT_LOST;
       break;
@@ -217,6 +221,37 @@ static void set_live(tsd_server *srv, tsd_request *r, tsd_request *value) {
     }
 }
 
+/* Predictions of `requester` being served now (caller holds srv->lock). */
+static unsigned in_service(const tsd_server *srv, dds_instance_handle_t requester) {
+  unsigned n = 0;
+  for (size_t i = 0; i < sizeof srv->live_predicts / sizeof srv->live_predicts[0]; i++)
+    n += srv->live_predicts[i] && srv->live_predicts[i]->requester == requester;
+  return n;
+}
+
+/* The next prediction to serve: the oldest request of the client with the
+ * fewest predictions in service (caller holds srv->lock). Plain FIFO let a
+ * client that wrote 400 requests at once delay another's first block by
+ * the whole flood (measured 0.99 s); now by about one prediction's service. */
+static tsd_request *pop_fair(tsd_server *srv) {
+  tsd_request *best = NULL;
+  unsigned best_n = UINT_MAX, n = 0;
+  dds_instance_handle_t counted = DDS_HANDLE_NIL;
+  for (tsd_request *r = srv->predict_q.head; r && best_n > 0; r = r->next) {
+    if (!best || r->requester != counted) { /* a flood is one client: count it once */
+      counted = r->requester;
+      n = in_service(srv, counted);
+    }
+    if (n < best_n) {
+      best = r;
+      best_n = n;
+    }
+  }
+  if (best)
+    tsd_queue_remove(&srv->predict_q, best);
+  return best;
+}
+
 void *tsd_predict_worker_main(void *arg) {
   tsd_server *srv = arg;
   worker w;
@@ -230,7 +265,7 @@ void *tsd_predict_worker_main(void *arg) {
   }
   pthread_mutex_lock(&srv->lock);
   while (!srv->stopping) {
-    tsd_request *r = tsd_queue_pop(&srv->predict_q);
+    tsd_request *r = pop_fair(srv);
     if (!r) {
       tsd_cond_wait_predict_s(srv, 1.0);
       if (!srv->predict_q.head && !srv->stopping) {

@@ -3,6 +3,8 @@
  * do (server/README.md, "QoS"). */
 #include "publish.h"
 
+#include "journal.h"
+
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -73,8 +75,10 @@ dds_return_t tsd_status_publish(tsd_server *srv, tsd_request *r, trishake_Reques
   st.queue_position = extra && state == trishake_REQ_QUEUED ? extra->queue_position : 0;
   dds_return_t rc = write_status(srv, &st);
   dds_free(st.summary.violations._buffer);
-  if (is_terminal(state))
+  if (is_terminal(state)) {
     retire_old_instance(srv, r->request_id);
+    tsd_journal_forget(srv, r);
+  }
   return rc;
 }
 

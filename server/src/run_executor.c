@@ -7,6 +7,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "journal.h"
 #include "pacing.h"
 #include "predict_worker.h"
 #include "publish.h"
@@ -70,7 +71,7 @@ static void sleep_until(double t_s) {
   }
 }
 
-typedef enum { END_DONE, END_ABORT, END_SHUTDOWN, END_FAULT } run_end;
+typedef enum { END_DONE, END_ABORT, END_SHUTDOWN, END_CLIENT_LOST, END_FAULT } run_end;
 
 /* State of the run being executed. */
 typedef struct run_ctx {
@@ -83,6 +84,9 @@ typedef struct run_ctx {
   uint64_t n_end; /* samples this run will send */
   tsk_summary down_summary;
   tsd_pacing pacing;
+  bool client_lost;    /* noticed (and logged) once */
+  double lost_seen_s;  /* monotonic: when the liveliness listener noticed it */
+  double lost_acted_s; /* monotonic: when this thread acted on it */
   char message[512];
 } run_ctx;
 
@@ -100,14 +104,34 @@ static void bench_store(run_ctx *c, uint64_t k0, uint32_t count) {
   pthread_mutex_unlock(&c->srv->lock);
 }
 
-/* Looks at abort and shutdown before each block; starts the ramp-down at
- * the first sample not yet published (published commands are the bench's). */
+/* Whether the run's client is gone, logged the first time; with the
+ * abort policy that stops the run like an abort. */
+static bool client_lost(run_ctx *c, uint64_t k) {
+  tsd_server *srv = c->srv;
+  if (c->client_lost || !tsw_writer_lost(&srv->lost, c->r->requester, &c->lost_seen_s))
+    return c->client_lost && srv->cfg.client_lost_policy == TSD_CLIENT_LOST_ABORT;
+  c->client_lost = true;
+  c->lost_acted_s = tsd_now_s();
+  const bool abort = srv->cfg.client_lost_policy == TSD_CLIENT_LOST_ABORT;
+  tsd_logf(&srv->log, abort ? TSD_WARN : TSD_INFO,
+           "%s: client %s lost at t = %.4f s (liveliness noticed %.0f ms before this block); "
+           "policy %s",
+           c->r->request_id, c->r->client_name, (double)k / c->r->rate_hz,
+           1e3 * (c->lost_acted_s - c->lost_seen_s),
+           abort ? "abort: ramping down" : "continue: the run goes on");
+  return abort;
+}
+
+/* Looks at abort, shutdown and a lost client before each block; starts the
+ * ramp-down at the first sample not yet published (published commands are
+ * the bench's). */
 static void check_stop(run_ctx *c, uint64_t k) {
   tsd_server *srv = c->srv;
+  bool lost = client_lost(c, k);
   pthread_mutex_lock(&srv->lock);
-  bool stop = srv->stopping || c->r->abort_requested;
+  bool stop = srv->stopping || c->r->abort_requested || lost;
   if (stop && !c->ramping)
-    c->end = srv->stopping ? END_SHUTDOWN : END_ABORT;
+    c->end = srv->stopping ? END_SHUTDOWN : c->r->abort_requested ? END_ABORT : END_CLIENT_LOST;
   pthread_mutex_unlock(&srv->lock);
   if (!stop || c->ramping)
     return;
@@ -118,8 +142,10 @@ static void check_stop(run_ctx *c, uint64_t k) {
     c->rd.n_down = 1;
   if (k + c->rd.n_down + 1 < c->n_end)
     c->n_end = k + c->rd.n_down + 1;
+  static const char *const why[] = {[END_SHUTDOWN] = "shutdown", [END_ABORT] = "abort",
+                                    [END_CLIENT_LOST] = "client lost"};
   tsd_logf(&srv->log, TSD_INFO, "%s: %s at t = %.4f s, ramping down over %.3f s",
-           c->r->request_id, c->end == END_SHUTDOWN ? "shutdown" : "abort",
+           c->r->request_id, why[c->end],
            (double)k / c->r->rate_hz, (double)c->rd.n_down / c->r->rate_hz);
 }
 
@@ -152,6 +178,9 @@ static void publish_end(run_ctx *c, uint64_t done) {
   }
   switch (c->end) {
   case END_DONE:
+    if (c->client_lost && !c->message[0]) /* the continue policy */
+      snprintf(c->message, sizeof c->message,
+               "completed without its client (%s, lost during the run)", r->client_name);
     tsd_status_publish(srv, r, trishake_REQ_DONE, trishake_REASON_NONE, c->message, &ex);
     return;
   case END_ABORT:
@@ -164,6 +193,14 @@ static void publish_end(run_ctx *c, uint64_t done) {
       tsd_status_publish(srv, r, trishake_REQ_ABORTED, trishake_REASON_ABORT_REQUESTED, msg, &ex);
     else
       tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_SHUTDOWN, msg, &ex);
+    return;
+  case END_CLIENT_LOST:
+    snprintf(msg, sizeof msg,
+             "client %s lost (its liveliness lapsed or it left) at t = %.4f s; ramped down to "
+             "rest by t = %.4f s%s%s",
+             r->client_name, (double)c->rd.k_a / r->rate_hz, (double)(c->n_end - 1) / r->rate_hz,
+             down[0] ? "; ramp-down limits: " : "", down);
+    tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_CLIENT_LOST, msg, &ex);
     return;
   case END_FAULT:
     tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_INTERNAL, c->message, &ex);
@@ -178,6 +215,13 @@ static void execute(run_ctx *c) {
   const double lead = srv->cfg.lead_time_s;
   tsd_sink sink = {.wr_cmd = srv->wr_cmd, .wr_force = srv->wr_force, .route = NULL};
 
+  if (srv->cfg.client_lost_policy == TSD_CLIENT_LOST_ABORT &&
+      tsw_writer_lost(&srv->lost, r->requester, NULL)) {
+    tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_CLIENT_LOST,
+                       "the client was lost while this run was queued; the bench did not move",
+                       &(tsd_status_extra){.with_summary = true});
+    return;
+  }
   if (tsd_wait_requester(srv, r, &sink, 5.0) < 0) {
     tsd_status_publish(srv, r, trishake_REQ_FAILED, trishake_REASON_CLIENT_LOST,
                        "no reader of the requesting client matched; the bench did not move",
@@ -188,6 +232,7 @@ static void execute(run_ctx *c) {
                      &(tsd_status_extra){.with_summary = true});
   tsd_status_publish(srv, r, trishake_REQ_RUNNING, trishake_REASON_NONE, NULL,
                      &(tsd_status_extra){.with_summary = true});
+  tsd_journal_record(srv, r, true, 0);
   /* The first block goes out now, due `lead` from now. */
   const double t_start = tsd_now_s() + lead;
   pthread_mutex_lock(&srv->lock);
@@ -228,6 +273,7 @@ static void execute(run_ctx *c) {
       next_progress += 1.0;
       tsd_status_publish(srv, r, trishake_REQ_RUNNING, trishake_REASON_NONE, NULL,
                          &(tsd_status_extra){.samples_done = k, .samples_total = c->n_end});
+      tsd_journal_record(srv, r, true, k);
     }
   }
   /* The status follows the last sample's due time, when the bench is at

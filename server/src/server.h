@@ -90,6 +90,8 @@ typedef struct tsd_server {
   char done_ids[256][TSD_ID_MAX]; /* recent finished requests' status instances */
   unsigned done_next, done_count;
 
+  tsw_lost_writers lost; /* clients' request writers gone (rd_request's listener) */
+
   pthread_mutex_t routes_lock;
   tsd_route *routes;
 

@@ -9,8 +9,13 @@
  *          [--harm AXIS:AMP:FREQ:PHASE]... [--offset AXIS:V] [--many AXIS:N]
  *          [--record N] [--record-defect nan|mismatch|dt0|inf-dt]
  *          [--twice] [--expect STATE[:REASON]] [--timeout S]
+ *   rawpub --domain N --flood COUNT [request fields as above]
  *
  * Numbers go through strtod, so "nan", "inf" and "-inf" are accepted.
+ * --flood writes COUNT copies (ids ID-0, ID-1, ...) back to back, as fast
+ * as the writer takes them, then takes (and drops) the results until every
+ * copy has a final status; prints "flood: COUNT written in MS ms, FINAL
+ * final (DONE done)" and exits 0 when every copy got one.
  * AXIS is theta, x or y (SI units). Prints the final status as
  * "STATE REASON message"; exits 0 when it matches --expect, 1 otherwise.
  */
@@ -75,11 +80,64 @@ static int wait_final(tsdc_session *s, const char *id, double timeout_s, trishak
   return 0;
 }
 
+/* Takes whatever is in `rd` and drops it (a client that keeps up). */
+static void take_all(dds_entity_t rd) {
+  void *samples[32] = {NULL};
+  dds_sample_info_t infos[32];
+  dds_return_t n;
+  while ((n = dds_take(rd, samples, infos, 32, 32)) > 0)
+    dds_return_loan(rd, samples, n);
+}
+
+/* --flood: COUNT requests back to back, then every result taken until all
+ * have a final status or timeout_s passes. Returns the exit status. */
+static int flood(tsdc_session *s, trishake_ProfileRequest *rq, const char *base, int count,
+                 double timeout_s) {
+  char id[TSDC_ID_MAX];
+  rq->request_id = id;
+  double t0 = tsdc_now_s();
+  for (int k = 0; k < count; k++) {
+    snprintf(id, sizeof id, "%.100s-%d", base, k);
+    dds_return_t rc = dds_write(s->wr_request, rq);
+    if (rc < 0) {
+      fprintf(stderr, "rawpub: writing request %d: %s\n", k, dds_strretcode(rc));
+      return 1;
+    }
+  }
+  double written_ms = 1e3 * (tsdc_now_s() - t0);
+  int final = 0, done = 0;
+  double deadline = tsdc_now_s() + timeout_s;
+  while (final < count && tsdc_now_s() < deadline) {
+    void *samples[32] = {NULL};
+    dds_sample_info_t infos[32];
+    dds_return_t n = dds_take(s->rd_status, samples, infos, 32, 32);
+    for (dds_return_t i = 0; i < n; i++) {
+      const trishake_RequestStatus *r = samples[i];
+      if (!infos[i].valid_data || strcmp(r->client_name, s->client_name) ||
+          strncmp(r->request_id, base, strlen(base)))
+        continue;
+      bool is_final = r->state == trishake_REQ_REJECTED || r->state == trishake_REQ_DONE ||
+                      r->state == trishake_REQ_ABORTED || r->state == trishake_REQ_FAILED;
+      final += is_final;
+      done += r->state == trishake_REQ_DONE;
+    }
+    if (n > 0)
+      dds_return_loan(s->rd_status, samples, n);
+    take_all(s->rd_cmd);
+    take_all(s->rd_force);
+    if (n <= 0)
+      dds_sleepfor(DDS_MSECS(1));
+  }
+  printf("flood: %d written in %.1f ms, %d final (%d done) after %.1f s\n", count, written_ms,
+         final, done, tsdc_now_s() - t0);
+  return final == count ? 0 : 1;
+}
+
 int main(int argc, char **argv) {
   uint32_t domain = 0;
   const char *bench = "bench-1", *id = NULL, *expect = NULL;
   double timeout_s = 10;
-  int twice = 0;
+  int twice = 0, flood_count = 0;
   uint32_t record_n = 0;
   const char *record_defect = NULL;
   static harm_list harm[3];
@@ -138,6 +196,8 @@ int main(int argc, char **argv) {
       record_defect = v;
     else if (!strcmp(a, "--twice"))
       twice = atoi(v);
+    else if (!strcmp(a, "--flood"))
+      flood_count = atoi(v);
     else if (!strcmp(a, "--expect"))
       expect = v;
     else if (!strcmp(a, "--timeout"))
@@ -188,6 +248,11 @@ int main(int argc, char **argv) {
     rq.record.dt_s = 0.0;
   if (record_defect && !strcmp(record_defect, "inf-dt"))
     rq.record.dt_s = INFINITY;
+  if (flood_count > 0) {
+    int frc = flood(&s, &rq, rq.request_id, flood_count, timeout_s);
+    tsdc_session_close(&s);
+    return frc;
+  }
   trishake_RequestState st = trishake_REQ_QUEUED;
   trishake_Reason reason = trishake_REASON_NONE;
   char msg[1024] = "";

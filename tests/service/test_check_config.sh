@@ -56,6 +56,23 @@ check 2 "robot" --check-config "$WORK/cfg-robot-geom.json"
 printf '{"robot_file": "%s/none.json"}\n' "$WORK" >"$WORK/cfg-robot-missing.json"
 check 2 "$WORK/none.json" --check-config "$WORK/cfg-robot-missing.json"
 
+# The fault settings (server/README.md, "Faults"): a choice and a path.
+printf '{"client_lost_policy": "continue", "state_dir": "/var/lib/trishake/table-A"}\n' \
+  >"$WORK/faults.json"
+check 0 "is ok" --check-config "$WORK/faults.json"
+check 0 "is ok" --check-config "$WORK/good.json" --client-lost-policy abort --state-dir "$WORK/st"
+printf '{"client_lost_policy": "ignore"}\n' >"$WORK/policy.json"
+check 2 "$WORK/policy.json: client_lost_policy: must be abort or continue, got \"ignore\"" \
+  --check-config "$WORK/policy.json"
+printf '{"client_lost_policy": 1}\n' >"$WORK/policy-type.json"
+check 2 "$WORK/policy-type.json: client_lost_policy" --check-config "$WORK/policy-type.json"
+check 2 "\-\-client-lost-policy: must be abort or continue" --check-config "$WORK/good.json" \
+  --client-lost-policy stop
+printf '{"state_dir": "relative/dir"}\n' >"$WORK/state-rel.json"
+check 2 "state_dir: must be an absolute path" --check-config "$WORK/state-rel.json"
+check 2 "\-\-state-dir: must be 0 to 511 bytes" --check-config "$WORK/good.json" \
+  --state-dir "/$(printf '%0600d' 0)"
+
 check 2 "$WORK/missing.json" --check-config "$WORK/missing.json"
 printf '{"block_size": ' >"$WORK/trunc.json"
 check 2 "$WORK/trunc.json" --check-config "$WORK/trunc.json"

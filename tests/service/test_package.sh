@@ -62,7 +62,11 @@ timeout 10 "$ROOT/usr/sbin/trishaked" --check-config "$WORK/bench-1.json" --benc
   fail "packaged config refused"
 
 U=$ROOT/usr/lib/systemd/system/trishaked@.service
-for line in 'Type=notify' 'ExecStart=/usr/sbin/trishaked --config /etc/trishake/%i.json --bench %i' \
+# The state directory (server/README.md, "Faults"): systemd creates it, the
+# daemon is pointed at it.
+for line in 'Type=notify' \
+    'ExecStart=/usr/sbin/trishaked --config /etc/trishake/%i.json --bench %i --state-dir /var/lib/trishake/%i' \
+    'StateDirectory=trishake/%i' \
     'DynamicUser=yes' 'Restart=on-failure' 'NoNewPrivileges=yes' 'ProtectSystem=strict'; do
   grep -qxF "$line" "$U" || fail "unit lacks: $line"
 done

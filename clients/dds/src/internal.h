@@ -18,4 +18,8 @@ __attribute__((format(printf, 3, 4))) static inline void tsdc_fail(char *err, si
  * error). */
 uint32_t tsdc_matched(dds_entity_t e, bool is_writer);
 
+/* A BenchState arrived (readers that take them call it, so that
+ * tsdc_server_gone knows the server is there). */
+void tsdc_note_state(tsdc_session *s, const trishake_BenchState *st);
+
 #endif

@@ -10,18 +10,27 @@ bool tsdc_bench_matches(const char *pattern, const char *bench_id) {
   return strcmp(pattern, TSDC_ANY_BENCH) == 0 || strcmp(pattern, bench_id) == 0;
 }
 
-static void drain(tsdc_session *s, dds_entity_t rd, int kind, const tsdc_monitor_callbacks *cb) {
+/* ServerInfo samples are read, not taken (they are few: one per daemon
+ * start), so that tsdc_server_gone can still read the monitor rate;
+ * tsdc_request_status reads statuses the same way. */
+#define NOT_READ (DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE)
+
+/* Returns whether a ServerInfo of the session's bench was delivered. */
+static bool drain(tsdc_session *s, dds_entity_t rd, int kind, const tsdc_monitor_callbacks *cb) {
   void *samples[TAKE_MAX] = {NULL};
   dds_sample_info_t infos[TAKE_MAX];
+  bool info_seen = false;
   for (;;) {
-    dds_return_t n = dds_take(rd, samples, infos, TAKE_MAX, TAKE_MAX);
+    dds_return_t n = kind == 2 ? dds_read_mask(rd, samples, infos, TAKE_MAX, TAKE_MAX, NOT_READ)
+                               : dds_take(rd, samples, infos, TAKE_MAX, TAKE_MAX);
     if (n <= 0)
-      return;
+      return info_seen;
     for (dds_return_t i = 0; i < n; i++) {
       if (!infos[i].valid_data)
         continue;
       if (kind == 0) {
         const trishake_BenchState *st = samples[i];
+        tsdc_note_state(s, st);
         if (tsdc_bench_matches(s->bench_id, st->bench_id) && cb->state)
           cb->state(cb->ctx, st);
       } else if (kind == 1) {
@@ -30,6 +39,7 @@ static void drain(tsdc_session *s, dds_entity_t rd, int kind, const tsdc_monitor
           cb->status(cb->ctx, st);
       } else {
         const trishake_ServerInfo *w = samples[i];
+        info_seen = info_seen || strcmp(s->bench_id, w->bench_id) == 0;
         if (tsdc_bench_matches(s->bench_id, w->bench_id) && cb->info) {
           tsdc_server_info info;
           tsdc_server_info_from_wire(w, &info);
@@ -48,7 +58,7 @@ tsdc_outcome tsdc_monitor(tsdc_session *s, double duration_s, const volatile sig
   dds_entity_t conds[3] = {0, 0, 0};
   dds_return_t rc = ws;
   for (int i = 0; i < 3 && rc >= 0; i++) {
-    conds[i] = rc = dds_create_readcondition(readers[i], DDS_ANY_STATE);
+    conds[i] = rc = dds_create_readcondition(readers[i], i == 2 ? NOT_READ : DDS_ANY_STATE);
     if (rc >= 0)
       rc = dds_waitset_attach(ws, conds[i], i);
   }
@@ -58,6 +68,10 @@ tsdc_outcome tsdc_monitor(tsdc_session *s, double duration_s, const volatile sig
     out = TSDC_ERROR;
   }
   double end = duration_s > 0 ? tsdc_now_s() + duration_s : 0;
+  /* A monitor of one bench ends (TSDC_TIMEOUT) when that bench's server,
+   * once seen, goes; `--bench '*'` watches servers come and go. */
+  const bool one_bench = strcmp(s->bench_id, TSDC_ANY_BENCH) != 0;
+  bool server_known = false;
   while (out == TSDC_OK && !(stop && *stop) && (end == 0 || tsdc_now_s() < end)) {
     rc = dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
     if (rc < 0) {
@@ -65,9 +79,16 @@ tsdc_outcome tsdc_monitor(tsdc_session *s, double duration_s, const volatile sig
       out = TSDC_ERROR;
       break;
     }
-    drain(s, s->rd_info, 2, cb);
+    server_known = drain(s, s->rd_info, 2, cb) || server_known;
     drain(s, s->rd_status, 1, cb);
     drain(s, s->rd_state, 0, cb);
+    if (one_bench && server_known && tsdc_server_gone(s)) {
+      tsdc_fail(err, err_size,
+                "the server of bench \"%s\" went away (its bench state stopped: it died or "
+                "stopped)",
+                s->bench_id);
+      out = TSDC_TIMEOUT;
+    }
   }
   for (int i = 0; i < 3; i++)
     if (conds[i] > 0)
@@ -103,4 +124,47 @@ int tsdc_bench_modes(tsdc_session *s, double wait_s, int n, const char *const *b
       return known;
     dds_sleepfor(DDS_MSECS(10));
   }
+}
+
+static bool is_final(trishake_RequestState st) {
+  return st == trishake_REQ_REJECTED || st == trishake_REQ_DONE || st == trishake_REQ_ABORTED ||
+         st == trishake_REQ_FAILED;
+}
+
+tsdc_outcome tsdc_request_status(tsdc_session *s, const char *request_id, double wait_s,
+                                 tsdc_request_state *out, char *err, size_t err_size) {
+  memset(out, 0, sizeof *out);
+  bool found = false;
+  double deadline = tsdc_now_s() + wait_s;
+  do {
+    void *samples[TAKE_MAX] = {NULL};
+    dds_sample_info_t infos[TAKE_MAX];
+    dds_return_t n;
+    /* Read, not taken; each sample once (not-read ones). */
+    while ((n = dds_read_mask(s->rd_status, samples, infos, TAKE_MAX, TAKE_MAX, NOT_READ)) > 0) {
+      for (dds_return_t i = 0; i < n; i++) {
+        const trishake_RequestStatus *st = samples[i];
+        if (!infos[i].valid_data || strcmp(st->bench_id, s->bench_id) != 0 ||
+            strcmp(st->request_id, request_id) != 0 || (found && st->status_seq <= out->status_seq))
+          continue;
+        found = true;
+        out->state = st->state;
+        out->reason = st->reason;
+        out->status_seq = st->status_seq;
+        out->samples_done = st->samples_done;
+        out->samples_total = st->samples_total;
+        snprintf(out->client_name, sizeof out->client_name, "%s", st->client_name);
+        snprintf(out->message, sizeof out->message, "%s", st->message);
+      }
+      dds_return_loan(s->rd_status, samples, n);
+    }
+    if (found && is_final(out->state))
+      return TSDC_OK;
+    dds_sleepfor(DDS_MSECS(10));
+  } while (tsdc_now_s() < deadline);
+  if (found)
+    return TSDC_OK;
+  tsdc_fail(err, err_size, "no status of request \"%s\" on bench \"%s\" within %g s", request_id,
+            s->bench_id, wait_s);
+  return TSDC_TIMEOUT;
 }

@@ -72,3 +72,58 @@ int tsdc_list_servers(tsdc_session *s, double wait_s, double settle_s,
     dds_sleepfor(DDS_MSECS(10));
   }
 }
+
+void tsdc_note_state(tsdc_session *s, const trishake_BenchState *st) {
+  if (strcmp(st->bench_id, s->bench_id) == 0)
+    s->state_seen_s = tsdc_now_s();
+}
+
+/* The monitor rate of the session's bench's server, from its newest
+ * ServerInfo (0: none seen). Read, never taken. */
+static double info_rate_hz(tsdc_session *s) {
+  trishake_ServerInfo key;
+  memset(&key, 0, sizeof key);
+  key.bench_id = s->bench_id;
+  key.server_version = key.host = "";
+  dds_instance_handle_t ih = dds_lookup_instance(s->rd_info, &key);
+  if (ih == DDS_HANDLE_NIL)
+    return 0;
+  enum { N = 8 };
+  void *samples[N] = {NULL};
+  dds_sample_info_t infos[N];
+  dds_return_t n = dds_read_instance(s->rd_info, samples, infos, N, N, ih);
+  double rate = 0;
+  for (dds_return_t i = 0; i < n; i++)
+    if (infos[i].valid_data) /* in order: the last is the newest daemon's */
+      rate = ((const trishake_ServerInfo *)samples[i])->monitor_rate_hz;
+  if (n > 0)
+    dds_return_loan(s->rd_info, samples, n);
+  return rate;
+}
+
+/* Not the daemon's DDS liveliness: measured on two loaded cores, readers
+ * saw a live daemon's writers lapse for good (Cyclone leaves an instance
+ * NOT_ALIVE after a momentary lapse, and some lapses never recovered),
+ * while a stream the daemon publishes at a fixed rate only stops when the
+ * daemon does. Its participant's lease (10 s) would say so much later. */
+bool tsdc_server_gone(tsdc_session *s) {
+  if (!s->rd_state)
+    return false;
+  if (s->info_rate_hz <= 0 && (s->info_rate_hz = info_rate_hz(s)) <= 0)
+    return false; /* no server known yet */
+  enum { N = 8 };
+  void *samples[N] = {NULL};
+  dds_sample_info_t infos[N];
+  dds_return_t n;
+  while ((n = dds_take(s->rd_state, samples, infos, N, N)) > 0) {
+    for (dds_return_t i = 0; i < n; i++)
+      if (infos[i].valid_data)
+        tsdc_note_state(s, samples[i]);
+    dds_return_loan(s->rd_state, samples, n);
+  }
+  const double now = tsdc_now_s();
+  if (s->state_seen_s == 0)
+    s->state_seen_s = now; /* the silence counts from the first look */
+  const double periods_s = 3.0 / s->info_rate_hz;
+  return now - s->state_seen_s > (periods_s > TSDC_SILENCE_S ? periods_s : TSDC_SILENCE_S);
+}

@@ -111,6 +111,7 @@ int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
   dds_delete_qos(sq);
   TRY(s->sub, "creating a subscriber");
   TRY(s->rd_info = make_reader(s, s->pp, TSW_SERVER_INFO), "creating the ServerInfo reader");
+
   if (use & (TSDC_USE_SUBMIT | TSDC_USE_MONITOR))
     TRY(s->rd_status = make_reader(s, s->pp, TSW_STATUS), "creating the status reader");
   if (use & TSDC_USE_SUBMIT) {
@@ -120,16 +121,24 @@ int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
     TRY(s->rd_force = make_reader(s, s->sub, TSW_FORCE), "creating the ForceBlock reader");
     TRY(s->wr_request = make_writer(s, TSW_REQUEST), "creating the request writer");
   }
-  if (use & TSDC_USE_MONITOR)
+  /* A submitter watches the BenchState stream too: its silence says the
+   * server has gone (tsdc_server_gone). */
+  if (use & (TSDC_USE_MONITOR | TSDC_USE_SUBMIT))
     TRY(s->rd_state = make_reader(s, s->pp, TSW_BENCH_STATE), "creating the BenchState reader");
   if (use & TSDC_USE_CONTROL) {
     TRY(s->wr_control = make_writer(s, TSW_CONTROL), "creating the control writer");
     TRY(s->rd_reply = make_reader(s, s->pp, TSW_CONTROL_REPLY), "creating the reply reader");
   }
+  /* The daemon takes a request writer that stays silent for a lease as a
+   * lost client (server/README.md, "Faults"). */
+  if ((use & (TSDC_USE_SUBMIT | TSDC_USE_CONTROL)) && !(s->alive = tsw_liveliness_start(s->pp)))
+    TRY(DDS_RETCODE_OUT_OF_RESOURCES, "starting the liveliness thread");
   return 0;
 }
 
 void tsdc_session_close(tsdc_session *s) {
+  tsw_liveliness_stop(s->alive);
+  s->alive = NULL;
   if (s->pp > 0)
     dds_delete(s->pp);
   s->pp = 0;

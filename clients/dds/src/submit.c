@@ -144,7 +144,7 @@ static void free_request(trishake_ProfileRequest *rq) {
 static tsdc_outcome wait_done(collect *c, dds_entity_t ws, double deadline, char *err,
                               size_t err_size) {
   const double grace_s = 2.0; /* blocks still in flight after a final status */
-  double next_alive_check = tsdc_now_s() + 0.5;
+  double next_alive_check = tsdc_now_s() + 0.1;
   for (;;) {
     dds_return_t n = dds_waitset_wait(ws, NULL, 0, DDS_MSECS(100));
     if (n < 0) {
@@ -173,8 +173,8 @@ static tsdc_outcome wait_done(collect *c, dds_entity_t ws, double deadline, char
       return TSDC_ERROR;
     }
     if (now > next_alive_check) {
-      next_alive_check = now + 0.5;
-      if (tsdc_matched(c->s->rd_status, false) == 0) {
+      next_alive_check = now + 0.1; /* cheap: a lookup and a read */
+      if (tsdc_server_gone(c->s)) {
         /* Gone: what it sent before going may still be in our readers. */
         if (drain(c) == 0 && c->final) {
           if (c->res->state != trishake_REQ_DONE)
@@ -182,7 +182,10 @@ static tsdc_outcome wait_done(collect *c, dds_entity_t ws, double deadline, char
           if (c->ra.complete)
             return TSDC_OK;
         }
-        tsdc_fail(err, err_size, "the server of bench \"%s\" went away", c->s->bench_id);
+        tsdc_fail(err, err_size,
+                  "the server of bench \"%s\" went away (its bench state stopped: it died or "
+                  "stopped) %.1f s after the request was written; %llu samples received",
+                  c->s->bench_id, now - c->res->submitted_s, (unsigned long long)c->ra.samples);
         return TSDC_TIMEOUT;
       }
     }

@@ -9,6 +9,7 @@
 #ifndef TRISHAKE_WIRE_H
 #define TRISHAKE_WIRE_H
 
+#include <pthread.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -51,6 +52,42 @@ enum { TSW_RESULT_DEPTH = 512, TSW_STATUS_DEPTH = 32 };
  * not yet taken; more wait in the writer (flow control by the rate the
  * client takes them, see server/README.md "QoS"). */
 enum { TSW_READER_BLOCKS = 16 };
+
+/* Liveliness: a client's writers (requests, controls) offer
+ * MANUAL_BY_PARTICIPANT with this lease (ms), and its participant asserts it
+ * every TSW_ASSERT_MS from a thread (tsw_liveliness_start): the daemon takes
+ * a request writer silent for the lease as a lost client (server/README.md,
+ * "Faults"). */
+enum { TSW_WRITER_LEASE_MS = 1000, TSW_ASSERT_MS = 100 };
+
+/* The asserting thread of participant pp: NULL when it cannot be started
+ * (no memory, no thread). Stop it before deleting the participant. */
+typedef struct tsw_liveliness tsw_liveliness;
+tsw_liveliness *tsw_liveliness_start(dds_entity_t pp);
+void tsw_liveliness_stop(tsw_liveliness *l); /* NULL: no-op */
+
+/* The writers one reader has seen lose their liveliness or leave, kept by
+ * a liveliness listener on that reader. A writer counts as lost once it has
+ * stayed so for TSW_LOST_GRACE_MS, so that a momentary lapse (a reader
+ * discovering a writer just before its first assertion) followed by an
+ * alive-again is no loss. `on_change` (may be NULL) is told of every change, from
+ * a DDS thread. */
+enum { TSW_LOST_MAX = 64, TSW_LOST_GRACE_MS = 300 };
+typedef struct tsw_lost_writers {
+  pthread_mutex_t lock;
+  dds_instance_handle_t handle[TSW_LOST_MAX]; /* DDS_HANDLE_NIL: free */
+  double since_s[TSW_LOST_MAX];               /* CLOCK_MONOTONIC, when noticed */
+  unsigned next;
+  void (*on_change)(void *ctx, bool lost, const dds_liveliness_changed_status_t *st);
+  void *ctx;
+} tsw_lost_writers;
+
+/* Initialises l (on_change and ctx already set by the caller, or zero) and
+ * installs the listener on `reader`. Returns 0 or a negative DDS code. */
+dds_return_t tsw_lost_watch(dds_entity_t reader, tsw_lost_writers *l);
+/* Whether writer h (a publication handle of that reader) is lost; *since_s
+ * (may be NULL): when it was noticed (CLOCK_MONOTONIC, s). */
+bool tsw_writer_lost(tsw_lost_writers *l, dds_instance_handle_t h, double *since_s);
 
 /* Partition prefix of a client's own reply partition. */
 #define TSW_REPLY_PARTITION_PREFIX "trishake.reply."

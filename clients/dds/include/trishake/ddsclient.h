@@ -40,6 +40,9 @@ typedef struct tsdc_session {
   dds_entity_t wr_request, wr_control;
   dds_entity_t rd_status, rd_cmd, rd_force, rd_state, rd_info, rd_reply;
   unsigned id_counter;
+  tsw_liveliness *alive; /* asserts the writers' liveliness (sessions that write) */
+  double state_seen_s;    /* CLOCK_MONOTONIC: the bench's last BenchState (tsdc_server_gone) */
+  double info_rate_hz;    /* its server's monitor_rate_hz, once known */
 } tsdc_session;
 
 /* Opens a session on `domain` for bench `bench_id`; `client_kind` names the
@@ -79,6 +82,15 @@ void tsdc_server_info_from_wire(const trishake_ServerInfo *w, tsdc_server_info *
  * are matched. Returns TSDC_OK (info filled if not NULL) or TSDC_TIMEOUT. */
 tsdc_outcome tsdc_wait_server(tsdc_session *s, double timeout_s, tsdc_server_info *info,
                               char *err, size_t err_size);
+
+/* Whether the server of the session's bench, known before (tsdc_wait_server
+ * or a monitor that saw its ServerInfo), has gone: its BenchState stream,
+ * published every 1/monitor_rate_hz whatever the bench does, has been
+ * silent for TSDC_SILENCE_S (or 3 periods, if longer): it died (SIGKILL, a
+ * lost host) or stopped. Call it often (every 0.1 s); not for
+ * TSDC_ANY_BENCH. */
+#define TSDC_SILENCE_S 1.0
+bool tsdc_server_gone(tsdc_session *s);
 
 /* Every ServerInfo on the domain (any bench), waiting up to wait_s for the
  * first (0: just what is there after a short discovery pause of
@@ -166,6 +178,25 @@ int tsdc_bench_modes(tsdc_session *s, double wait_s, int n, const char *const *b
  * duration ends it). */
 tsdc_outcome tsdc_monitor(tsdc_session *s, double duration_s, const volatile sig_atomic_t *stop,
                           const tsdc_monitor_callbacks *cb, char *err, size_t err_size);
+
+/* What the daemon last said about one request. */
+typedef struct tsdc_request_state {
+  trishake_RequestState state;
+  trishake_Reason reason;
+  uint32_t status_seq;
+  uint64_t samples_done, samples_total;
+  char client_name[TSDC_ID_MAX];
+  char message[1024];
+} tsdc_request_state;
+
+/* The newest status of request_id on the session's bench (the session
+ * needs TSDC_USE_MONITOR). Statuses are durable: the daemon keeps the last
+ * of each live request and of its 256 most recent finished ones, among them
+ * those a restarted daemon reports interrupted. Waits up to wait_s for a
+ * final one; returns TSDC_OK with *out (the newest seen, final or not) or
+ * TSDC_TIMEOUT when none arrived. */
+tsdc_outcome tsdc_request_status(tsdc_session *s, const char *request_id, double wait_s,
+                                 tsdc_request_state *out, char *err, size_t err_size);
 
 typedef struct tsdc_abort_result {
   bool ok;

@@ -1,0 +1,137 @@
+/* Liveliness: a participant's, asserted from a thread of its own, and
+ * keeping which writers a reader has lost. A client's writers offer
+ * MANUAL_BY_PARTICIPANT liveliness with a lease of TSW_WRITER_LEASE_MS
+ * (qos.c), asserted here every TSW_ASSERT_MS: 0.9 s of margin. AUTOMATIC
+ * liveliness was tried first: Cyclone 0.10 asserts it every 0.8 lease, a
+ * 1 s lease then has 0.2 s of margin. */
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "trishake/wire.h"
+
+struct tsw_liveliness {
+  dds_entity_t pp;
+  pthread_t thread;
+  pthread_mutex_t lock;
+  pthread_cond_t cond;
+  bool stop;
+};
+
+static void *assert_main(void *arg) {
+  tsw_liveliness *l = arg;
+  bool reported = false;
+  pthread_mutex_lock(&l->lock);
+  while (!l->stop) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    long long ns = ts.tv_nsec + (long long)TSW_ASSERT_MS * 1000000LL;
+    ts.tv_sec += (time_t)(ns / 1000000000LL);
+    ts.tv_nsec = (long)(ns % 1000000000LL);
+    (void)pthread_cond_timedwait(&l->cond, &l->lock, &ts); /* a timeout or stop */
+    if (l->stop)
+      break;
+    pthread_mutex_unlock(&l->lock);
+    dds_return_t rc = dds_assert_liveliness(l->pp);
+    if (rc < 0 && !reported) { /* once: peers will soon say we are gone */
+      fprintf(stderr, "trishake: asserting DDS liveliness: %s\n", dds_strretcode(rc));
+      reported = true;
+    }
+    pthread_mutex_lock(&l->lock);
+  }
+  pthread_mutex_unlock(&l->lock);
+  return NULL;
+}
+
+tsw_liveliness *tsw_liveliness_start(dds_entity_t pp) {
+  tsw_liveliness *l = calloc(1, sizeof *l);
+  if (!l)
+    return NULL;
+  l->pp = pp;
+  pthread_condattr_t ca;
+  bool ok = pthread_condattr_init(&ca) == 0;
+  ok = ok && pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) == 0;
+  ok = ok && pthread_mutex_init(&l->lock, NULL) == 0;
+  ok = ok && pthread_cond_init(&l->cond, &ca) == 0;
+  ok = ok && pthread_create(&l->thread, NULL, assert_main, l) == 0;
+  (void)pthread_condattr_destroy(&ca);
+  if (!ok) {
+    free(l);
+    return NULL;
+  }
+  return l;
+}
+
+void tsw_liveliness_stop(tsw_liveliness *l) {
+  if (!l)
+    return;
+  pthread_mutex_lock(&l->lock);
+  l->stop = true;
+  pthread_cond_signal(&l->cond);
+  pthread_mutex_unlock(&l->lock);
+  pthread_join(l->thread, NULL);
+  pthread_cond_destroy(&l->cond);
+  pthread_mutex_destroy(&l->lock);
+  free(l);
+}
+
+static double mono_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void on_liveliness(dds_entity_t rd, const dds_liveliness_changed_status_t st, void *arg) {
+  (void)rd;
+  tsw_lost_writers *l = arg;
+  const dds_instance_handle_t h = st.last_publication_handle;
+  /* alive -1: lapsed (not_alive +1) or left; alive +1: new or back. A
+   * not-alive writer that then leaves changes only not_alive. */
+  if (st.alive_count_change == 0 || h == DDS_HANDLE_NIL)
+    return;
+  const bool lost = st.alive_count_change < 0;
+  pthread_mutex_lock(&l->lock);
+  for (unsigned i = 0; i < TSW_LOST_MAX; i++)
+    if (l->handle[i] == h)
+      l->handle[i] = DDS_HANDLE_NIL;
+  if (lost) {
+    l->handle[l->next] = h;
+    l->since_s[l->next] = mono_s();
+    l->next = (l->next + 1) % TSW_LOST_MAX;
+  }
+  pthread_mutex_unlock(&l->lock);
+  if (l->on_change)
+    l->on_change(l->ctx, lost, &st);
+}
+
+dds_return_t tsw_lost_watch(dds_entity_t reader, tsw_lost_writers *l) {
+  for (unsigned i = 0; i < TSW_LOST_MAX; i++)
+    l->handle[i] = DDS_HANDLE_NIL;
+  l->next = 0;
+  if (pthread_mutex_init(&l->lock, NULL) != 0)
+    return DDS_RETCODE_OUT_OF_RESOURCES;
+  dds_listener_t *ls = dds_create_listener(l);
+  if (!ls)
+    return DDS_RETCODE_OUT_OF_RESOURCES;
+  dds_lset_liveliness_changed(ls, on_liveliness);
+  dds_return_t rc = dds_set_listener(reader, ls);
+  dds_delete_listener(ls);
+  return rc;
+}
+
+bool tsw_writer_lost(tsw_lost_writers *l, dds_instance_handle_t h, double *since_s) {
+  if (h == DDS_HANDLE_NIL)
+    return false;
+  const double now = mono_s();
+  bool lost = false;
+  pthread_mutex_lock(&l->lock);
+  for (unsigned i = 0; i < TSW_LOST_MAX && !lost; i++)
+    if (l->handle[i] == h && now - l->since_s[i] >= 1e-3 * TSW_LOST_GRACE_MS) {
+      lost = true;
+      if (since_s)
+        *since_s = l->since_s[i];
+    }
+  pthread_mutex_unlock(&l->lock);
+  return lost;
+}
