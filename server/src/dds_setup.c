@@ -1,5 +1,16 @@
 #include "dds_setup.h"
 
+/* The request reader's liveliness listener (a DDS thread): clients come and
+ * go all the time, only a lapse is news. */
+static void on_client_liveliness(void *ctx, bool lost, const dds_liveliness_changed_status_t *st) {
+  tsd_server *srv = ctx;
+  const bool lapsed = lost && st->not_alive_count_change > 0;
+  tsd_logf(&srv->log, lapsed ? TSD_INFO : TSD_DEBUG,
+           "a client's request writer %s (%u alive, %u not alive)",
+           lapsed ? "lost its liveliness" : lost ? "left" : "is alive",
+           (unsigned)st->alive_count, (unsigned)st->not_alive_count);
+}
+
 /* Logs and fails on a negative entity or return code. */
 #define CHECK(srv, expr, what)                                                                    \
   do {                                                                                            \
@@ -66,6 +77,11 @@ int tsd_dds_create(tsd_server *srv) {
     CHECK(srv, in, "creating the bench-partition subscriber");
   }
   CHECK(srv, srv->rd_request = reader(in, srv, TSW_REQUEST), "creating the request reader");
+  /* A client that dies is known within about a lease (wire.h): the run
+   * thread and the predict workers ask srv->lost. */
+  srv->lost.on_change = on_client_liveliness;
+  srv->lost.ctx = srv;
+  CHECK(srv, tsw_lost_watch(srv->rd_request, &srv->lost), "watching the clients' liveliness");
   CHECK(srv, srv->rd_control = reader(in, srv, TSW_CONTROL), "creating the control reader");
   CHECK(srv, srv->wr_status = tsd_status_writer_create(srv), "creating the status writer");
   CHECK(srv, srv->wr_cmd = writer(srv, TSW_COMMAND), "creating the command writer");

@@ -4,6 +4,7 @@
 #include "publish.h"
 
 #include "dds_setup.h"
+#include "journal.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -135,6 +136,8 @@ dds_return_t tsd_status_publish(tsd_server *srv, tsd_request *r, trishake_Reques
   }
   pthread_mutex_unlock(&srv->status_lock);
   dds_free(st.summary.violations._buffer);
+  if (is_terminal(state))
+    tsd_journal_forget(srv, r);
   return rc;
 }
 
