@@ -12,6 +12,44 @@ function(tsk_add_unit_test name source)
   set_tests_properties(${name} PROPERTIES TIMEOUT 120)
 endfunction()
 
+# tsk_add_shell_tests(PREFIX NAMES name... [TIMEOUT s] [SERIAL] [LOCK name|NONE]
+#                     [ENV VAR=value...]): a CTest entry PREFIX_NAME for each
+# test_NAME.sh of the calling folder, run by sh with what tests/dds/harness.sh
+# reads (TRISHAKE_BIN, TRISHAKE_TESTBIN, TRISHAKE_CYCLONE_XML, TRISHAKE_ETC)
+# and ENV. They take the resource lock trishake_dds unless LOCK says
+# otherwise (DDS tests each use their own domain, but paced runs must not
+# share the CPUs); SERIAL runs them alone on the machine (timing measured).
+find_program(TRISHAKE_SH sh REQUIRED)
+function(tsk_add_shell_tests prefix)
+  cmake_parse_arguments(T "SERIAL" "TIMEOUT;LOCK" "NAMES;ENV" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 180)
+  endif()
+  if(NOT T_LOCK)
+    set(T_LOCK trishake_dds)
+  endif()
+  set(env
+    "TRISHAKE_BIN=${CMAKE_BINARY_DIR}/bin"
+    "TRISHAKE_TESTBIN=${CMAKE_BINARY_DIR}/tests"
+    "TRISHAKE_CYCLONE_XML=${TRISHAKE_CYCLONE_LOOPBACK}"
+    "TRISHAKE_ETC=${PROJECT_SOURCE_DIR}/server/etc"
+    ${T_ENV})
+  foreach(t ${T_NAMES})
+    set(script ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
+    if(NOT EXISTS ${script})
+      message(FATAL_ERROR "tsk_add_shell_tests: no ${script}")
+    endif()
+    add_test(NAME ${prefix}_${t} COMMAND ${TRISHAKE_SH} ${script})
+    set_tests_properties(${prefix}_${t} PROPERTIES TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}")
+    if(NOT T_LOCK STREQUAL "NONE")
+      set_tests_properties(${prefix}_${t} PROPERTIES RESOURCE_LOCK ${T_LOCK})
+    endif()
+    if(T_SERIAL)
+      set_tests_properties(${prefix}_${t} PROPERTIES RUN_SERIAL TRUE)
+    endif()
+  endforeach()
+endfunction()
+
 set(areas model io cli records records-cli fuzz)
 if(TRISHAKE_DDS)
   list(APPEND areas dds fastdds security service lab load faults)

@@ -2,11 +2,7 @@
 # against trishaked (Cyclone DDS), beside the Cyclone client `trishake`.
 # Shell tests on the DDS tests' harness (tests/dds/harness.sh), each on its
 # own domain (81..92), loopback only, with the shipped Fast DDS profile.
-find_program(TRISHAKE_SH sh REQUIRED)
 set(TSF_TEST_ENV
-  "TRISHAKE_BIN=${CMAKE_BINARY_DIR}/bin"
-  "TRISHAKE_TESTBIN=${CMAKE_BINARY_DIR}/tests"
-  "TRISHAKE_CYCLONE_XML=${TRISHAKE_CYCLONE_LOOPBACK}"
   "TRISHAKE_FASTDDS_XML=${PROJECT_SOURCE_DIR}/clients/fastdds/etc/fastdds-loopback.xml"
   # The shared El Centro record, read in place (as tests/records-cli does).
   "TSF_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
@@ -15,17 +11,10 @@ if(TRISHAKE_SANITIZE)
   # two-core host was seen to miss up to a fifth of the states of a run.
   list(APPEND TSF_TEST_ENV "TSF_STATE_LOSS_PCT=25")
 endif()
-foreach(t usage csv_identity monitors concurrent abort late_join interrupt bench_smoke
-    record_usage record_sizes large_blocks)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
-    add_test(NAME fastdds_${t} COMMAND ${TRISHAKE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
-    set_tests_properties(fastdds_${t} PROPERTIES
-      TIMEOUT 180
-      ENVIRONMENT "${TSF_TEST_ENV}"
-      # Runs are paced in real time: not alongside the other DDS tests.
-      RESOURCE_LOCK trishake_dds)
-  endif()
-endforeach()
+# Runs are paced in real time: not alongside the other DDS tests (the lock).
+tsk_add_shell_tests(fastdds ENV ${TSF_TEST_ENV} NAMES
+  usage csv_identity monitors concurrent abort late_join interrupt bench_smoke
+  record_usage record_sizes large_blocks)
 # A minute at 10 kHz, several times over (CSVs of 189 MB), also under the
 # sanitizers.
 foreach(t record_sizes large_blocks)

@@ -28,12 +28,7 @@ if(TRISHAKE_DDS)
   add_executable(replay_check replay_check.c)
   target_link_libraries(replay_check PRIVATE PkgConfig::JANSSON)
   set_target_properties(replay_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  find_program(TRISHAKE_SH sh REQUIRED)
-  foreach(t replay_campaign replay_failures record_sizes)
-    add_test(NAME rcli_${t} COMMAND ${TRISHAKE_SH} ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.sh)
-    set_tests_properties(rcli_${t} PROPERTIES
-      TIMEOUT 300
-      ENVIRONMENT "TRISHAKE_BIN=${CMAKE_BINARY_DIR}/bin;TRISHAKE_TESTBIN=${CMAKE_BINARY_DIR}/tests;TRISHAKE_CYCLONE_XML=${TRISHAKE_CYCLONE_LOOPBACK};RCLI_SHARED_DATA=${RCLI_SHARED_DATA};RCLI_DDS_HARNESS=${PROJECT_SOURCE_DIR}/tests/dds/harness.sh"
-      RESOURCE_LOCK trishake_dds)
-  endforeach()
+  tsk_add_shell_tests(rcli TIMEOUT 300 NAMES replay_campaign replay_failures record_sizes
+    ENV "RCLI_SHARED_DATA=${RCLI_SHARED_DATA}"
+        "RCLI_DDS_HARNESS=${PROJECT_SOURCE_DIR}/tests/dds/harness.sh")
 endif()
