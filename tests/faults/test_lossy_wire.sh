@@ -1,15 +1,16 @@
 #!/bin/sh
-# Loss on the wire: the daemon and a client on two "hosts" (network
-# namespaces made here, joined by one veth pair, addresses 10.232.0.1-2/24
-# that exist only inside them), with 5 % of the UDP datagrams arriving at
-# each side dropped at random by an nftables rule (`numgen random`). This
-# kernel has no sch_netem, so delay and reordering are not emulated; loss
-# is what reliable delivery has to repair. Asserts: a 2 s, 10 kHz
-# prediction and a 2 s, 1 kHz run arrive complete and identical to
-# `trishake predict`, the run ends REQ_DONE, and datagrams really were
-# dropped (the rule's counters). Prints the run's pacing line and the drop
-# counts. Needs root, `ip netns` and `nft`: it fails and says so without
-# them. Every namespace and process is removed on exit.
+# Loss, delay and reordering on the wire: the daemon and a client on two
+# "hosts" (network namespaces made here, joined by one veth pair, addresses
+# 10.232.0.1-2/24 that exist only inside them). This kernel has no
+# sch_netem, so the link is disturbed in user space: iptables hands every
+# UDP datagram arriving at each side to an NFQUEUE, where
+# tests/faults/wirefault drops 5 % at random and holds the rest for 1 to
+# 5 ms (so they overtake each other). Asserts: a 2 s, 10 kHz prediction and a
+# 2 s, 1 kHz run arrive complete and identical to `trishake predict`, the run
+# ends REQ_DONE, and datagrams really were dropped, delayed and reordered
+# (wirefault's counts). Prints the run's pacing line and the counts. Needs
+# root, `ip netns` and iptables: it fails and says so without them. Every
+# namespace and process is removed on exit.
 . "$(dirname "$0")/../dds/harness.sh"
 : "${TRISHAKE_ETC:?}"
 P=tskl$$
@@ -23,9 +24,9 @@ remove_namespaces() {
 }
 trap 'cleanup; remove_namespaces' EXIT
 
-[ "$(id -u)" = 0 ] || fail "needs root (ip netns, veth, nft)"
+[ "$(id -u)" = 0 ] || fail "needs root (ip netns, veth, iptables)"
 command -v ip >/dev/null 2>&1 || fail "needs ip (iproute2)"
-command -v nft >/dev/null 2>&1 || fail "needs nft (nftables)"
+command -v iptables-legacy >/dev/null 2>&1 || fail "needs iptables-legacy (iptables)"
 ip netns add "$P-d" 2>"$WORK/probe.err" || fail "ip netns add is not usable: $(cat "$WORK/probe.err")"
 ip netns add "$P-c"
 ip link add name eth0 netns "$P-d" type veth peer name eth0 netns "$P-c" 2>"$WORK/probe.err" ||
@@ -36,14 +37,12 @@ for h in d c; do
   ip netns exec "$P-$h" ip addr add "10.232.0.$n/24" dev eth0
   ip netns exec "$P-$h" ip link set eth0 up
   ip netns exec "$P-$h" ip route add 224.0.0.0/4 dev eth0
-  ip netns exec "$P-$h" nft -f - <<EOF || fail "nft rules in $P-$h"
-table inet tsk_loss {
-  chain in {
-    type filter hook input priority 0;
-    iifname "eth0" meta l4proto udp numgen random mod 100 < 5 counter drop
-  }
-}
-EOF
+  # The NFQUEUE target of the legacy tables (this kernel has no nft queue).
+  ip netns exec "$P-$h" iptables-legacy -A INPUT -i eth0 -p udp -j NFQUEUE --queue-num 0 \
+    2>"$WORK/probe.err" || fail "iptables NFQUEUE in $P-$h: $(cat "$WORK/probe.err")"
+  ip netns exec "$P-$h" "$TESTBIN/wirefault" 0 5 3 2 "$n" >"$WORK/wirefault-$h.out" \
+    2>"$WORK/wirefault-$h.err" &
+  eval "WF_$h=\$!"; PIDS="$PIDS $!"
   n=$((n + 1))
 done
 i=0
@@ -53,7 +52,14 @@ for h in d c; do
     sleep 0.05
   done
 done
-echo "ok network: $P-d 10.232.0.1 and $P-c 10.232.0.2, 5 % of UDP dropped on arrival at each"
+for h in d c; do
+  i=0
+  until grep -q ready "$WORK/wirefault-$h.err"; do
+    i=$((i + 1)); [ $i -le 100 ] || fail "wirefault in $P-$h: $(cat "$WORK/wirefault-$h.err")"
+    sleep 0.05
+  done
+done
+echo "ok network: $P-d 10.232.0.1 and $P-c 10.232.0.2; at each, arriving UDP: 5 % lost, 1-5 ms delay"
 
 XML=$TRISHAKE_ETC/cyclonedds-multicast.xml
 on() { h=$1; shift; ip netns exec "$P-$h" env CYCLONEDDS_URI="file://$XML" TRISHAKE_DDS_IFACE=eth0 "$@"; }
@@ -85,11 +91,12 @@ wait_for_log "lossy-run REQ_DONE" 5 || fail "the run did not end REQ_DONE"
 wait_for_log "pacing lossy-run" 5 || fail "no pacing line for the run"
 echo "ok run across: identical, REQ_DONE; $(grep -o 'pacing lossy-run:.*' "$WORK/daemon.log")"
 
-total=0
 for h in d c; do
-  dropped=$(ip netns exec "$P-$h" nft list ruleset | sed -n 's/.*counter packets \([0-9]*\).*/\1/p')
-  echo "dropped on arrival at $P-$h: ${dropped:-0} datagrams"
-  total=$((total + ${dropped:-0}))
+  eval "pid=\$WF_$h"
+  kill -TERM "$pid"; wait "$pid" || fail "wirefault in $P-$h exit $?"
+  line=$(cat "$WORK/wirefault-$h.out")
+  echo "arriving at $P-$h: $line"
+  echo "$line" | awk '{ gsub(/,/, ""); exit !($5 > 0 && $7 > 0 && $NF > 0) }' ||
+    fail "$P-$h: the link was not disturbed (nothing dropped, delayed or reordered)"
 done
-[ "$total" -gt 0 ] || fail "no datagram was dropped: the loss rule did nothing"
-echo "ok lossy wire: $total datagrams dropped, nothing lost end to end"
+echo "ok lossy wire: nothing lost end to end"
