@@ -142,6 +142,7 @@ int tsc_cmd_monitor(int argc, char **argv) {
   };
   tsc_dds_target target;
   tsc_dds_target_init(&target);
+  target.any_bench_ok = true;
   double duration_s = 0;
   ctx cx = {.csv = false, .every_s = 0.07, .next_line_s = 0, .last_mode = -1, .states = 0};
   int c;

@@ -10,6 +10,7 @@ void tsc_dds_target_init(tsc_dds_target *t) {
   t->domain = 0;
   t->bench = "bench-1";
   t->bench_given = false;
+  t->any_bench_ok = false;
   t->secure = NULL;
 }
 
@@ -19,6 +20,12 @@ static int target_opt(tsc_dds_target *t, const char *cmd, int c, const char *arg
   if (c == TSC_DDS_OPT_BENCH) {
     if (!arg[0] || strlen(arg) >= TSDC_ID_MAX) {
       tsc_cli_error(cmd, "--bench: must be 1 to %d bytes", TSDC_ID_MAX - 1);
+      return -1;
+    }
+    if (strcmp(arg, TSDC_ANY_BENCH) == 0 && !t->any_bench_ok) {
+      /* Requests, aborts and replays go to one bench; '*' would match no
+       * server and only time out. */
+      tsc_cli_error(cmd, "--bench '*' (every bench) is for monitor only: name one bench");
       return -1;
     }
     t->bench = arg;

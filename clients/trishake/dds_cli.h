@@ -35,6 +35,7 @@ typedef struct tsc_dds_target {
   uint32_t domain;
   const char *bench;
   bool bench_given;   /* --bench was on the command line */
+  bool any_bench_ok;  /* --bench '*' (every bench) is allowed: monitor only */
   const char *secure; /* NULL: not secure */
 } tsc_dds_target;
 
