@@ -30,7 +30,7 @@ typedef struct tsd_last_status {
   trishake_Reason reason;
   char *message; /* malloc'd, or NULL */
   tsd_status_extra extra;
-  uint32_t status_seq;
+  uint32_t status_seq; /* not r->status_seq: that one moves on before a renewal carries this */
 } tsd_last_status;
 
 /* One request, owned by exactly one thread at a time (main thread, then a
