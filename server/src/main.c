@@ -17,9 +17,6 @@
 
 #include <gsl/gsl_errno.h>
 #include <systemd/sd-daemon.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include "cache.h"
 #include "dds_setup.h"
@@ -65,25 +62,6 @@ static void *signal_main(void *arg) {
     if (rc < 0)
       tsd_logf(&srv->log, TSD_ERROR, "triggering the guard condition: %s", dds_strretcode(rc));
   }
-}
-
-/* Every result block is serialised into a ~200 KB buffer that lives until
- * the client acknowledges it, then is freed by another thread. With glibc's
- * defaults (buffers above 128 KB mapped and unmapped one by one, the heap
- * top given back above 128 KB) each block's pages are faulted in afresh:
- * measured 1300-1750 page faults (~4 us each on the test VM) per 600 000
- * sample prediction and twice the flow-control waits; with these, ~110.
- * Freed memory then stays for reuse, bounded by the peak in use (the
- * writers' unacknowledged data; kept predictions have their own pool). */
-static void malloc_policy(void) {
-#ifdef __GLIBC__
-  const char *t = getenv("GLIBC_TUNABLES"); /* the user's own tuning wins */
-  if ((t && strstr(t, "glibc.malloc.")) || getenv("MALLOC_TRIM_THRESHOLD_") ||
-      getenv("MALLOC_MMAP_THRESHOLD_"))
-    return;
-  (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  (void)mallopt(M_TRIM_THRESHOLD, 64 << 20);
-#endif
 }
 
 static int init_sync(tsd_server *srv) {
@@ -258,7 +236,7 @@ int main(int argc, char **argv) {
   }
   srv->log.level = (tsd_level)srv->cfg.log_level;
   srv->log.journal = tsd_log_stderr_is_journal();
-  malloc_policy();
+  tsw_malloc_policy();
   /* Block the signals before DDS starts its threads, so that only the
    * signal thread ever takes them. */
   signal_ctx sc = {.srv = srv, .exiting = false};

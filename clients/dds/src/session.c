@@ -4,30 +4,8 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include "internal.h"
-
-/* Receiving a prediction, Cyclone allocates a buffer per block (up to
- * ~480 KB) and frees it once the block is taken. With glibc's defaults
- * (such buffers mapped and unmapped one by one, the heap top given back
- * above 128 KB) every block's pages are faulted in afresh: measured on the
- * test VM, 78-118 ms of client CPU per 600 000-sample prediction, 29-32 ms
- * with these thresholds. Freed memory then stays in the process for reuse,
- * bounded by the peak in use. Raised once per process, never lowered, and
- * left alone when the user tunes glibc's malloc (GLIBC_TUNABLES, MALLOC_*). */
-static void malloc_policy(void) {
-#ifdef __GLIBC__
-  const char *t = getenv("GLIBC_TUNABLES");
-  if ((t && strstr(t, "glibc.malloc.")) || getenv("MALLOC_TRIM_THRESHOLD_") ||
-      getenv("MALLOC_MMAP_THRESHOLD_"))
-    return;
-  (void)mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  (void)mallopt(M_TRIM_THRESHOLD, 64 << 20);
-#endif
-}
 
 double tsdc_now_s(void) {
   struct timespec ts;
@@ -140,7 +118,7 @@ int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
            (long)getpid());
   if (use & TSDC_USE_SUBMIT) {
     static pthread_once_t once = PTHREAD_ONCE_INIT;
-    (void)pthread_once(&once, malloc_policy);
+    (void)pthread_once(&once, tsw_malloc_policy);
     char id[96];
     tsdc_make_id(s, id, sizeof id);
     snprintf(s->reply_partition, sizeof s->reply_partition, "%s%s", TSW_REPLY_PARTITION_PREFIX,

@@ -144,6 +144,14 @@ dds_qos_t *tsw_bench_partition_qos(const char *bench_id);
 /* Text of a DDS return code for messages. */
 const char *tsw_strret(dds_return_t rc);
 
+/* Raises glibc's mmap and trim thresholds (32 and 64 MiB) so that Cyclone's
+ * per-block buffers of large samples are reused rather than mapped afresh
+ * each time (figures: idl/src/malloc_policy.c). Call once, before the
+ * first block, in any process that writes or reads predictions. Does
+ * nothing when the user tunes malloc (GLIBC_TUNABLES glibc.malloc.*,
+ * MALLOC_TRIM_THRESHOLD_, MALLOC_MMAP_THRESHOLD_) or without glibc. */
+void tsw_malloc_policy(void);
+
 /* ------------------------------------------------------------------ */
 /* Matching                                                             */
 
