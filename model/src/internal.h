@@ -38,6 +38,29 @@ void tsk__mulv3(const double a[3][3], const double x[3], double y[3]);
  * TSK_ESINGULAR if a is not positive definite. */
 int tsk__solve_spd3(const double a[3][3], const double b[3], double x[3]);
 
+/* A walk through a profile's consecutive samples k / rate_hz that computes
+ * sin and cos of each harmonic by rotating the previous sample's values
+ * (4 multiplications instead of two libm calls), recomputed exactly at
+ * every TSK__WALK_ANCHOR-th sample index. The rotations between anchors
+ * bound the difference from tsk_profile_eval to ~TSK__WALK_ANCHOR rounding
+ * errors of the amplitude (~1e-13 relative), and because anchors sit at
+ * fixed indices a sample's doubles do not depend on where its block began:
+ * the daemon's parallel pass and `trishake predict` agree bit for bit. */
+enum { TSK__WALK_ANCHOR = 256 };
+typedef struct tsk__profile_walk {
+  const tsk_profile *pr;
+  double rate_hz;
+  uint64_t k; /* the sample tsk__profile_walk_next gives next */
+  double om[3][TSK_MAX_HARMONICS];        /* 2 pi f, rad/s */
+  double s[3][TSK_MAX_HARMONICS], c[3][TSK_MAX_HARMONICS];   /* at sample k */
+  double sd[3][TSK_MAX_HARMONICS], cd[3][TSK_MAX_HARMONICS]; /* of om / rate */
+} tsk__profile_walk;
+/* Starts a walk at sample k0 of a validated profile, rate_hz > 0. */
+void tsk__profile_walk_start(tsk__profile_walk *w, const tsk_profile *pr, double rate_hz,
+                             uint64_t k0);
+/* The point at sample w->k (as tsk_profile_eval at k / rate_hz), then k+1. */
+void tsk__profile_walk_next(tsk__profile_walk *w, tsk_traj_point *out);
+
 /* Inertia dyad diagonal [I, m, m] of body i (0-2 sliders, 3-5 links, 6 platform). */
 void tsk__body_dyad(const tsk_robot *r, int body, double m[3]);
 

@@ -3,6 +3,7 @@
 #include "internal.h"
 
 #include <math.h>
+#include <stdint.h>
 
 static const char *const tsk__axis_name[3] = {"theta", "x", "y"};
 
@@ -68,24 +69,8 @@ void tsk_ramp_weight(double t_s, double ramp_s, double duration_s, double w[3]) 
   w[2] = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) / (ramp_s * ramp_s);
 }
 
-void tsk_profile_eval(const tsk_profile *pr, double t_s, tsk_traj_point *out) {
-  const double two_pi = 2.0 * TSK__PI;
-  for (int a = 0; a < 3; a++) {
-    const tsk_axis *ax = &pr->axis[a];
-    double x = ax->offset, xd = 0.0, xdd = 0.0;
-    for (size_t i = 0; i < ax->n_harm; i++) {
-      const tsk_harmonic *h = &ax->harm[i];
-      const double om = two_pi * h->freq_hz;
-      const double arg = om * t_s + h->phase_rad;
-      const double s = sin(arg), c = cos(arg);
-      x += h->amp * s;
-      xd += h->amp * om * c;
-      xdd -= h->amp * om * om * s;
-    }
-    out->p[a] = x;
-    out->pdot[a] = xd;
-    out->pddot[a] = xdd;
-  }
+/* The sampled motion and the ramp, applied to out's harmonic part. */
+static void tsk__profile_finish(const tsk_profile *pr, double t_s, tsk_traj_point *out) {
   if (pr->source.eval) {
     double p[3], pd[3], pdd[3];
     pr->source.eval(pr->source.ctx, t_s, p, pd, pdd);
@@ -106,6 +91,95 @@ void tsk_profile_eval(const tsk_profile *pr, double t_s, tsk_traj_point *out) {
       out->pddot[a] = w[2] * x + 2.0 * w[1] * xd + w[0] * xdd;
     }
   }
+}
+
+/* One harmonic's terms from sin and cos of its argument. */
+static inline void tsk__harm_add(const tsk_harmonic *h, double om, double s, double c, double *x,
+                                 double *xd, double *xdd) {
+  *x += h->amp * s;
+  *xd += h->amp * om * c;
+  *xdd -= h->amp * om * om * s;
+}
+
+void tsk_profile_eval(const tsk_profile *pr, double t_s, tsk_traj_point *out) {
+  const double two_pi = 2.0 * TSK__PI;
+  for (int a = 0; a < 3; a++) {
+    const tsk_axis *ax = &pr->axis[a];
+    double x = ax->offset, xd = 0.0, xdd = 0.0;
+    for (size_t i = 0; i < ax->n_harm; i++) {
+      const tsk_harmonic *h = &ax->harm[i];
+      const double om = two_pi * h->freq_hz;
+      const double arg = om * t_s + h->phase_rad;
+      tsk__harm_add(h, om, sin(arg), cos(arg), &x, &xd, &xdd);
+    }
+    out->p[a] = x;
+    out->pdot[a] = xd;
+    out->pddot[a] = xdd;
+  }
+  tsk__profile_finish(pr, t_s, out);
+}
+
+/* Exact sin and cos of every harmonic's argument at sample k. */
+static void tsk__walk_anchor(tsk__profile_walk *w, uint64_t k) {
+  const double t_s = (double)k / w->rate_hz;
+  for (int a = 0; a < 3; a++) {
+    const tsk_axis *ax = &w->pr->axis[a];
+    for (size_t i = 0; i < ax->n_harm; i++) {
+      const double arg = w->om[a][i] * t_s + ax->harm[i].phase_rad;
+      w->s[a][i] = sin(arg);
+      w->c[a][i] = cos(arg);
+    }
+  }
+}
+
+/* sin and cos one sample later: a rotation by om / rate. */
+static void tsk__walk_rotate(tsk__profile_walk *w) {
+  for (int a = 0; a < 3; a++)
+    for (size_t i = 0; i < w->pr->axis[a].n_harm; i++) {
+      const double s = w->s[a][i], c = w->c[a][i];
+      w->s[a][i] = s * w->cd[a][i] + c * w->sd[a][i];
+      w->c[a][i] = c * w->cd[a][i] - s * w->sd[a][i];
+    }
+}
+
+void tsk__profile_walk_start(tsk__profile_walk *w, const tsk_profile *pr, double rate_hz,
+                             uint64_t k0) {
+  const double two_pi = 2.0 * TSK__PI;
+  w->pr = pr;
+  w->rate_hz = rate_hz;
+  for (int a = 0; a < 3; a++)
+    for (size_t i = 0; i < pr->axis[a].n_harm; i++) {
+      const double om = two_pi * pr->axis[a].harm[i].freq_hz;
+      w->om[a][i] = om;
+      w->cd[a][i] = cos(om / rate_hz);
+      w->sd[a][i] = sin(om / rate_hz);
+    }
+  /* From the anchor at or before k0, the same rotations as any other walk
+   * through k0 took: a sample's value does not depend on where a block
+   * began. */
+  uint64_t k = k0 - k0 % TSK__WALK_ANCHOR;
+  tsk__walk_anchor(w, k);
+  for (; k < k0; k++) tsk__walk_rotate(w);
+  w->k = k0;
+}
+
+void tsk__profile_walk_next(tsk__profile_walk *w, tsk_traj_point *out) {
+  const tsk_profile *pr = w->pr;
+  for (int a = 0; a < 3; a++) {
+    const tsk_axis *ax = &pr->axis[a];
+    double x = ax->offset, xd = 0.0, xdd = 0.0;
+    for (size_t i = 0; i < ax->n_harm; i++)
+      tsk__harm_add(&ax->harm[i], w->om[a][i], w->s[a][i], w->c[a][i], &x, &xd, &xdd);
+    out->p[a] = x;
+    out->pdot[a] = xd;
+    out->pddot[a] = xdd;
+  }
+  tsk__profile_finish(pr, (double)w->k / w->rate_hz, out);
+  w->k++;
+  if (w->k % TSK__WALK_ANCHOR == 0)
+    tsk__walk_anchor(w, w->k);
+  else
+    tsk__walk_rotate(w);
 }
 
 int tsk_sample_count(double rate_hz, double duration_s, uint64_t *n_out, tsk_diag *diag) {

@@ -41,10 +41,12 @@ int tsk_inverse_dynamics(const tsk_model *m, const tsk_traj_point *tp, tsk_sampl
 
 int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz, uint64_t k0,
                       size_t count, tsk_sample *out, tsk_summary *summary, tsk_diag *diag) {
+  tsk__profile_walk walk;
+  tsk__profile_walk_start(&walk, pr, rate_hz, k0);
   for (size_t i = 0; i < count; i++) {
     const double t_s = (double)(k0 + i) / rate_hz;
     tsk_traj_point tp;
-    tsk_profile_eval(pr, t_s, &tp);
+    tsk__profile_walk_next(&walk, &tp);
     tsk_diag why;
     int err = tsk_inverse_dynamics(m, &tp, &out[i], &why);
     if (err) return tsk_diag_fail(diag, err, "t = %.9g s: %s", t_s, why.msg);

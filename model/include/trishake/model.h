@@ -319,7 +319,12 @@ struct tsk_summary;
 /* Predicts samples k = k0 .. k0 + count - 1 of `profile` at t = k / rate_hz
  * into out[0 .. count-1] (caller memory) and adds each to `summary` (may be
  * NULL) against the model's limits. Returns TSK_OK, or the first sample's
- * error (diag says which time); samples before it are filled. */
+ * error (diag says which time); samples before it are filled.
+ * Harmonics are advanced from sample to sample by rotation, exact at every
+ * 256th sample index: a sample's doubles do not depend on k0 or count (any
+ * cut of a profile into blocks gives the same samples), and differ from
+ * tsk_profile_eval at the same time by rounding only (~1e-13 of the
+ * amplitude; 4 multiplications per harmonic instead of sin and cos). */
 int tsk_predict_block(const tsk_model *model, const tsk_profile *profile, double rate_hz,
                       uint64_t k0, size_t count, tsk_sample *out, struct tsk_summary *summary,
                       tsk_diag *diag);
