@@ -31,6 +31,7 @@ struct tsd_pass_job {
   atomic_uint_fast64_t fail_chunk; /* lowest chunk that failed, UINT64_MAX: none */
   uint32_t joined, active;         /* guarded by the pool lock */
   tsk_summary part[MAX_THREADS];   /* part[0]: the worker's */
+  tsk_sample scratch[TSD_PASS_CHUNK_MAX]; /* the worker's chunk */
 };
 
 struct tsd_pass_pool {
@@ -197,6 +198,7 @@ static void *helper_main(void *arg) {
     }
     uint32_t slot = job->joined++;
     job->active++;
+    tsk_summary_init(&job->part[slot]);
     pthread_mutex_unlock(&pool->lock);
     tsk_profile own = *job->profile;
     tsr_evaluator *ev = NULL;
@@ -261,16 +263,15 @@ static uint32_t chunk_for(uint64_t n, uint32_t threads) {
   return (uint32_t)(c < 32 ? 32 : c > TSD_PASS_CHUNK_MAX ? TSD_PASS_CHUNK_MAX : c);
 }
 
+tsd_pass_job *tsd_pass_job_new(void) { return malloc(sizeof(tsd_pass_job)); }
+
+void tsd_pass_job_free(tsd_pass_job *job) { free(job); }
+
 int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, double *packed,
-                     tsk_sample *scratch, tsd_verdict *v) {
+                     tsd_pass_job *job, tsd_verdict *v) {
   struct tsd_pass_pool *pool = srv->pass_pool;
   uint32_t helpers = pool ? pool->n : 0;
-  struct tsd_pass_job *job = malloc(sizeof *job);
-  if (!job) {
-    v->reason = trishake_REASON_INTERNAL;
-    snprintf(v->message, sizeof v->message, "out of memory");
-    return -1;
-  }
+  tsk_sample *scratch = job->scratch;
   job->next = NULL;
   job->model = &srv->model;
   job->profile = &r->profile;
@@ -286,8 +287,7 @@ int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, doub
   atomic_init(&job->fail_chunk, UINT64_MAX);
   job->joined = 1; /* slot 0: this thread */
   job->active = 0;
-  for (int i = 0; i < MAX_THREADS; i++)
-    tsk_summary_init(&job->part[i]);
+  tsk_summary_init(&job->part[0]); /* a helper inits the slot it joins in */
   bool shared = helpers > 0 && job->n_chunks > 1;
   if (shared) {
     pthread_mutex_lock(&pool->lock);
@@ -332,6 +332,5 @@ int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, doub
                              &diag);
     }
   }
-  free(job);
   return tsd_pass_verdict(r, rc, &diag, v);
 }

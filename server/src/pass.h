@@ -38,12 +38,20 @@ enum { TSD_PACKED_DOUBLES = 15 };
 int tsd_pass_pool_start(tsd_server *srv, uint32_t n);
 void tsd_pass_pool_stop(tsd_server *srv);
 
-/* The pass of predict request r (verdict as tsd_prediction_pass), keeping
- * every sample in `packed` laid out by `plan` (NULL: nothing kept).
- * `scratch` holds TSD_PASS_CHUNK_MAX samples. Returns 0 or -1 (v filled). */
+/* The memory of one pass at a time (its chunks' samples, the per-thread
+ * summaries): one per predict worker, reused by its every pass. Allocated
+ * once because a malloc of it per request cost a 10-sample prediction's
+ * pass 25-30 us (median, test VM) of its ~40. NULL: out of memory. */
+typedef struct tsd_pass_job tsd_pass_job;
+tsd_pass_job *tsd_pass_job_new(void);
+void tsd_pass_job_free(tsd_pass_job *job); /* NULL: no-op */
+
+/* The pass of predict request r (verdict as tsd_prediction_pass) in `job`,
+ * keeping every sample in `packed` laid out by `plan` (NULL: nothing
+ * kept). Returns 0 or -1 (v filled). */
 enum { TSD_PASS_CHUNK_MAX = 256 };
 int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, double *packed,
-                     tsk_sample *scratch, tsd_verdict *v);
+                     tsd_pass_job *job, tsd_verdict *v);
 
 /* Packs samples s[0 .. count-1], which are samples k0 .. k0 + count - 1,
  * into their blocks of `packed`. */

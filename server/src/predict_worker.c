@@ -101,7 +101,7 @@ static void finish(tsd_server *srv, tsd_request *r, verdict v, uint64_t done, co
 /* A predict worker's own memory. */
 typedef struct worker {
   tsd_blockbuf buf; /* blocks computed at delivery (nothing kept) */
-  tsk_sample *scratch; /* TSD_PASS_CHUNK_MAX samples for the pass */
+  tsd_pass_job *pass;
 } worker;
 
 /* Delivers every block of r (its pass accepted it) to the client: from
@@ -203,7 +203,7 @@ static void serve(tsd_server *srv, tsd_request *r, worker *w) {
   double *packed = kept ? kept->mem : NULL;
   double t0 = tsd_now_s();
   tsd_verdict vd;
-  if (tsd_predict_pass(srv, r, &plan, packed, w->scratch, &vd) < 0)
+  if (tsd_predict_pass(srv, r, &plan, packed, w->pass, &vd) < 0)
     tsd_status_publish(srv, r, trishake_REQ_REJECTED, vd.reason, vd.message,
                        &(tsd_status_extra){.with_summary = true});
   else
@@ -257,10 +257,10 @@ void *tsd_predict_worker_main(void *arg) {
   worker w;
   uint32_t cap = srv->cfg.block_size > srv->cfg.predict_block_size ? srv->cfg.block_size
                                                                     : srv->cfg.predict_block_size;
-  w.scratch = malloc(TSD_PASS_CHUNK_MAX * sizeof *w.scratch);
-  if (!w.scratch || tsd_blockbuf_init(&w.buf, cap) < 0) {
+  w.pass = tsd_pass_job_new();
+  if (!w.pass || tsd_blockbuf_init(&w.buf, cap) < 0) {
     tsd_logf(&srv->log, TSD_ERROR, "predict worker: out of memory");
-    free(w.scratch);
+    tsd_pass_job_free(w.pass);
     return NULL;
   }
   pthread_mutex_lock(&srv->lock);
@@ -287,6 +287,6 @@ void *tsd_predict_worker_main(void *arg) {
   }
   pthread_mutex_unlock(&srv->lock);
   tsd_blockbuf_fini(&w.buf);
-  free(w.scratch);
+  tsd_pass_job_free(w.pass);
   return NULL;
 }
