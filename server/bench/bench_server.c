@@ -205,32 +205,100 @@ static double ddsperf_rate(const char *dir, const char *dstr, const char *dur, s
   return 1e3 * median_after(sub_log, "total", "rate ", 1);
 }
 
-/* predict_block: samples per block of the long prediction (0: unknown),
- * whose blocks get a same-size baseline of their own. */
-static void ddsperf_figures(const char *dir, uint32_t domain, size_t block_bytes,
-                            uint32_t predict_block, int secs) {
-  char dstr[16], dur[16], ping_log[PATH_MAX];
-  snprintf(dstr, sizeof dstr, "%u", (unsigned)domain);
-  snprintf(dur, sizeof dur, "%d", secs);
-  snprintf(ping_log, sizeof ping_log, "%s/ping.log", dir);
-  char *pong[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "pong", NULL};
-  char *ping[] = {"/usr/bin/ddsperf", "-i", dstr, "-D", dur, "-Qminmatch:1", "-Qinitwait:5",
-                  "ping", NULL};
+/* Splits first-block latencies lat_us[i] of requests ids[i] with the
+ * daemon's debug line for each ("predict ID: ... pass P us, ... first block
+ * written W us after the request arrived"): prints the medians of the pass,
+ * of the daemon's part (arrival to first block written, the pass included)
+ * and of the rest (request in, block out, both clients' threads). */
+static void latency_split(const char *log_path, char (*ids)[TSDC_ID_MAX], const double *lat_us,
+                          size_t n) {
+  double *pass = calloc(n ? n : 1, sizeof *pass), *daemon = calloc(n ? n : 1, sizeof *daemon),
+         *rest = calloc(n ? n : 1, sizeof *rest);
+  size_t m = 0;
+  FILE *f = fopen(log_path, "r");
+  char line[1024];
+  /* The daemon logs a prediction after its final status: give it a moment. */
+  dds_sleepfor(DDS_MSECS(200));
+  for (size_t i = 0; f && pass && daemon && rest && i < n; i++) {
+    char key[TSDC_ID_MAX + 16];
+    snprintf(key, sizeof key, "predict %s:", ids[i]);
+    rewind(f);
+    while (fgets(line, sizeof line, f)) {
+      char *k = strstr(line, key), *p = k ? strstr(k, "; pass ") : NULL;
+      char *w = k ? strstr(k, "first block written ") : NULL;
+      if (!p || !w)
+        continue;
+      pass[m] = strtod(p + 7, NULL);
+      daemon[m] = strtod(w + 20, NULL);
+      rest[m] = lat_us[i] - daemon[m];
+      m++;
+      break;
+    }
+  }
+  if (f)
+    fclose(f);
+  if (m > 0) {
+    printf("first_block_pass_us_p50: %.1f us (the daemon's pass over the 1000 samples, on its "
+           "threads)\n",
+           percentile(pass, m, 0.5));
+    printf("first_block_daemon_us_p50: %.1f us (request taken to first block written)\n",
+           percentile(daemon, m, 0.5));
+    printf("first_block_transport_us_p50: %.1f us (the rest: request in, block out; %zu of %zu "
+           "requests found in the log)\n",
+           percentile(rest, m, 0.5), m, n);
+  }
+  free(pass);
+  free(daemon);
+  free(rest);
+}
+
+/* ddsperf ping-pong round trip, us: `mode` "listener" (ddsperf's default:
+ * both ends answer in Cyclone's receive thread) or "waitset" (each end
+ * wakes an application thread, as trishaked and its clients do). */
+static double ddsperf_rtt(const char *dir, const char *dstr, const char *dur, const char *mode,
+                          int secs) {
+  char ping_log[PATH_MAX];
+  snprintf(ping_log, sizeof ping_log, "%s/ping-%s.log", dir, mode);
+  char *pong[] = {"/usr/bin/ddsperf", "-i", (char *)dstr, "-D", (char *)dur, "pong",
+                  (char *)mode, NULL};
+  char *ping[] = {"/usr/bin/ddsperf", "-i", (char *)dstr, "-D", (char *)dur, "-Qminmatch:1",
+                  "-Qinitwait:5", "ping", (char *)mode, NULL};
   child a = spawn(pong, NULL), b = spawn(ping, ping_log);
   reap(&b, secs + 10);
   stop(&a);
   /* ping prints one-way latency (round trip / 2). */
-  double one_way = median_after(ping_log, "mean", "50% ", 1);
-  printf("ddsperf_rtt_us: %.1f us\n", 2 * one_way);
+  return 2 * median_after(ping_log, "mean", "50% ", 1);
+}
+
+/* The baselines, printed; rtt_us and model_samples_per_s (the throughput,
+ * in prediction samples, that ddsperf's bytes per second would carry) for
+ * the goals. predict_block: samples per block of the long prediction (0:
+ * unknown), whose blocks get a same-size baseline of their own. */
+static void ddsperf_figures(const char *dir, uint32_t domain, size_t block_bytes,
+                            uint32_t predict_block, int secs, double *rtt_us,
+                            double *model_samples_per_s) {
+  char dstr[16], dur[16];
+  snprintf(dstr, sizeof dstr, "%u", (unsigned)domain);
+  snprintf(dur, sizeof dur, "%d", secs);
+  *rtt_us = ddsperf_rtt(dir, dstr, dur, "listener", secs);
+  printf("ddsperf_rtt_us: %.1f us\n", *rtt_us);
+  printf("ddsperf_rtt_us_waitset: %.1f us\n", ddsperf_rtt(dir, dstr, dur, "waitset", secs));
   printf("ddsperf_samples_per_s_same_bytes: %.0f samples/s (%zu B)\n",
          ddsperf_rate(dir, dstr, dur, block_bytes, secs), block_bytes);
   fflush(stdout);
+  *model_samples_per_s = NAN;
   if (predict_block > 0) {
     /* One CommandBlock of a long prediction (its later blocks). */
     size_t bytes = (size_t)predict_block * 12 * 8 + 96;
     double r = ddsperf_rate(dir, dstr, dur, bytes, secs);
-    printf("ddsperf_samples_per_s_predict_bytes: %.0f samples/s (%zu B, %.0f model samples/s)\n",
-           r, bytes, r * predict_block);
+    /* A prediction's sample also carries its ForceBlock part: 15 doubles
+     * in all, plus the two blocks' headers. */
+    double per_sample = (double)(predict_block * 15 * 8 + 2 * 96) / predict_block;
+    *model_samples_per_s = r * (double)bytes / per_sample;
+    printf("ddsperf_samples_per_s_predict_bytes: %.0f samples/s (%zu B, %.0f MB/s)\n", r, bytes,
+           r * (double)bytes / 1e6);
+    printf("ddsperf_model_samples_per_s_same_bytes: %.0f samples/s (%.1f B a sample)\n",
+           *model_samples_per_s, per_sample);
     fflush(stdout);
   }
 }
@@ -268,7 +336,10 @@ int main(int argc, char **argv) {
   uint32_t domain = free_domain(170 + (uint32_t)(getpid() % 20));
   char dstr[16];
   snprintf(dstr, sizeof dstr, "%u", (unsigned)domain);
-  char *dargv[] = {daemon, "--domain", dstr, "--block-size", (char *)block_size, NULL};
+  /* --log-level debug: a line per prediction with its stages, read back
+   * below to split the first-block latency. */
+  char *dargv[] = {daemon, "--domain", dstr, "--block-size", (char *)block_size,
+                   "--log-level", "debug", NULL};
   child d = spawn(dargv, log_path);
   tsdc_session s;
   char err[256];
@@ -285,24 +356,30 @@ int main(int argc, char **argv) {
   }
   printf("domain: %u\nblock_size: %u samples\n", (unsigned)domain, (unsigned)info.block_size);
 
+  double validation_us = NAN;
   /* First-block latency: 1 s at 1 kHz predictions, one after the other. */
   {
     const int n = quick ? 30 : 300, warm = 5;
     double *lat = calloc((size_t)n, sizeof *lat);
+    char(*ids)[TSDC_ID_MAX] = calloc((size_t)n, sizeof *ids);
     tsc_profile_args pa;
     tsk_profile p = paper1(&pa, 1.0, 0);
     int got = 0;
-    for (int i = 0; i < n + warm && lat; i++) {
+    for (int i = 0; i < n + warm && lat && ids; i++) {
       tsdc_submit_result res;
       tally rows = {0};
       if (submit(&s, trishake_MODE_PREDICT, &p, 1000, NULL, &res, &rows) != TSDC_OK)
         goto out;
-      if (i >= warm)
+      if (i >= warm) {
+        snprintf(ids[got], sizeof ids[got], "%s", res.request_id);
         lat[got++] = 1e6 * (res.first_block_s - res.submitted_s);
+      }
     }
+    latency_split(log_path, ids, lat, (size_t)got);
     printf("first_block_latency_us_p50: %.1f us\n", percentile(lat, (size_t)got, 0.5));
     printf("first_block_latency_us_p99: %.1f us\n", percentile(lat, (size_t)got, 0.99));
     free(lat);
+    free(ids);
     /* What validation costs of that: the model over those 1000 samples,
      * with the summary as the daemon's pass keeps it, on one thread
      * (median of 21 after 3 not counted; p's harmonics live in pa). */
@@ -319,33 +396,51 @@ int main(int argc, char **argv) {
         if (k >= 0)
           v[k] = 1e6 * (tsdc_now_s() - t0);
       }
-      printf("validation_1000_samples_us: %.1f us\n", percentile(v, 21, 0.5));
+      validation_us = percentile(v, 21, 0.5);
+      printf("validation_1000_samples_us: %.1f us\n", validation_us);
     }
     tsc_profile_args_free(&pa);
     fflush(stdout);
   }
   uint32_t predict_block = 0; /* samples per block of the long prediction */
-  /* Throughput: 60 s at 10 kHz, samples delivered per second. */
+  double predict_rate = NAN;
+  /* Throughput: 60 s at 10 kHz, samples delivered per second. The first
+   * such prediction of a fresh daemon also pays for its kept-sample
+   * memory's first touch (~120 ms of page clearing for 72 MB here), so it
+   * is printed apart, and the figure is the median of the next three. */
   {
     double dur = quick ? 6 : 60;
     tsc_profile_args pa;
     tsk_profile p = paper1(&pa, dur, 0);
-    tsdc_submit_result res;
-    tally rows = {0};
-    double t0 = tsdc_now_s();
-    tsdc_outcome oc = submit(&s, trishake_MODE_PREDICT, &p, 10000, NULL, &res, &rows);
+    enum { RUNS = 4 };
+    double rate[RUNS], pass_ms[RUNS], delivery_ms[RUNS];
+    for (int i = 0; i < RUNS; i++) {
+      tsdc_submit_result res;
+      tally rows = {0};
+      double t0 = tsdc_now_s();
+      if (submit(&s, trishake_MODE_PREDICT, &p, 10000, NULL, &res, &rows) != TSDC_OK) {
+        tsc_profile_args_free(&pa);
+        goto out;
+      }
+      double t = tsdc_now_s() - t0;
+      rate[i] = (double)rows.rows / t;
+      /* Its stages as this client sees them: until the first block (the
+       * daemon's pass over every sample), then the blocks. */
+      pass_ms[i] = 1e3 * (res.first_block_s - res.submitted_s);
+      delivery_ms[i] = 1e3 * (rows.last_block_s - res.first_block_s);
+      predict_block = rows.max_block;
+      if (i == 0)
+        printf("predict_samples_per_s_cold: %.0f samples/s (%llu samples in %.3f s: first block "
+               "%.1f ms, delivery %.1f ms)\n",
+               rate[0], (unsigned long long)rows.rows, t, pass_ms[0], delivery_ms[0]);
+    }
     tsc_profile_args_free(&pa);
-    if (oc != TSDC_OK)
-      goto out;
-    double t = tsdc_now_s() - t0;
-    printf("predict_samples_per_s: %.0f samples/s (%llu samples in %.2f s)\n",
-           (double)rows.rows / t, (unsigned long long)rows.rows, t);
-    /* Its stages as this client sees them: until the first block (the
-     * daemon's pass over every sample), then the blocks. */
-    printf("predict_first_block_ms: %.1f ms\n", 1e3 * (res.first_block_s - res.submitted_s));
+    predict_rate = percentile(rate + 1, RUNS - 1, 0.5);
+    printf("predict_samples_per_s: %.0f samples/s (median of %d after the first)\n", predict_rate,
+           RUNS - 1);
+    printf("predict_first_block_ms: %.1f ms\n", percentile(pass_ms + 1, RUNS - 1, 0.5));
     printf("predict_delivery_ms: %.1f ms (blocks of up to %u samples)\n",
-           1e3 * (rows.last_block_s - res.first_block_s), (unsigned)rows.max_block);
-    predict_block = rows.max_block;
+           percentile(delivery_ms + 1, RUNS - 1, 0.5), (unsigned)predict_block);
     fflush(stdout);
   }
   /* Pacing with three monitors attached. */
@@ -387,7 +482,16 @@ int main(int argc, char **argv) {
   {
     /* One CommandBlock of block_size samples: 12 doubles each + header. */
     size_t bytes = (size_t)info.block_size * 12 * 8 + 96;
-    ddsperf_figures(dir, free_domain(domain + 1), bytes, predict_block, quick ? 3 : 8);
+    double rtt_us, model_rate;
+    ddsperf_figures(dir, free_domain(domain + 1), bytes, predict_block, quick ? 3 : 8, &rtt_us,
+                    &model_rate);
+    /* The goals of issue 3, from this run's own baselines. */
+    printf("goal_first_block_latency_us_p50: %.1f us (3 x ddsperf_rtt_us + "
+           "validation_1000_samples_us)\n",
+           3 * rtt_us + validation_us);
+    printf("goal_predict_samples_per_s: %.0f samples/s (half of "
+           "ddsperf_model_samples_per_s_same_bytes; measured %.0f)\n",
+           model_rate / 2, predict_rate);
   }
   status = 0;
 out:

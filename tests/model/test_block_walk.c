@@ -39,9 +39,17 @@ static void mixed_make(mixed *m, double duration_s) {
 
 static tsk_sample whole[N], pieces[N];
 
-static void predict_all(const tsk_model *m, const tsk_profile *pr, double rate_hz,
-                        tsk_sample *out) {
-  assert_int_equal(tsk_predict_block(m, pr, rate_hz, 0, N, out, NULL, NULL), TSK_OK);
+static void default_model(tsk_model *m) {
+  tsk_robot r = tsk_robot_default();
+  assert_int_equal(tsk_model_init(m, &r, NULL), TSK_OK);
+}
+
+/* The model of the default robot, and N samples of the mixed profile at
+ * rate_hz in one call into `whole`. */
+static void predict_mixed(tsk_model *m, mixed *mx, double rate_hz) {
+  default_model(m);
+  mixed_make(mx, N / rate_hz);
+  assert_int_equal(tsk_predict_block(m, &mx->profile, rate_hz, 0, N, whole, NULL, NULL), TSK_OK);
 }
 
 /* Cut into blocks of every size from 1 sample to more than an anchor
@@ -49,11 +57,8 @@ static void predict_all(const tsk_model *m, const tsk_profile *pr, double rate_h
 static void blocks_do_not_change_samples(void **state) {
   (void)state;
   tsk_model m;
-  tsk_robot r = tsk_robot_default();
-  assert_int_equal(tsk_model_init(&m, &r, NULL), TSK_OK);
   mixed mx;
-  mixed_make(&mx, N / 10000.0);
-  predict_all(&m, &mx.profile, 10000.0, whole);
+  predict_mixed(&m, &mx, 10000.0);
   const size_t sizes[] = {1, 2, 7, 200, 255, 256, 257, 611, 1000};
   for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
     memset(pieces, 0, sizeof pieces);
@@ -73,11 +78,8 @@ static void blocks_do_not_change_samples(void **state) {
 static void walk_stays_within_rounding(void **state) {
   (void)state;
   tsk_model m;
-  tsk_robot r = tsk_robot_default();
-  assert_int_equal(tsk_model_init(&m, &r, NULL), TSK_OK);
   mixed mx;
-  mixed_make(&mx, N / 2000.0);
-  predict_all(&m, &mx.profile, 2000.0, whole);
+  predict_mixed(&m, &mx, 2000.0);
   double worst_p = 0, worst_rho = 0, worst_tau = 0;
   for (size_t k = 0; k < N; k++) {
     tsk_traj_point tp;
@@ -103,8 +105,7 @@ static void walk_stays_within_rounding(void **state) {
 static void late_start_agrees(void **state) {
   (void)state;
   tsk_model m;
-  tsk_robot r = tsk_robot_default();
-  assert_int_equal(tsk_model_init(&m, &r, NULL), TSK_OK);
+  default_model(&m);
   paper_profile pp;
   paper_profile_make(&pp, 1, 1000.0, 0.0);
   const uint64_t k0 = 9999999 - 300; /* 45 samples past an anchor */
