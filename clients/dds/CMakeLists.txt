@@ -12,4 +12,4 @@ add_library(trishake_ddsclient STATIC
 target_include_directories(trishake_ddsclient PUBLIC include PRIVATE src)
 target_compile_definitions(trishake_ddsclient PRIVATE _POSIX_C_SOURCE=200809L)
 find_package(Threads REQUIRED)
-target_link_libraries(trishake_ddsclient PUBLIC trishake_wire trishake_model Threads::Threads)
+target_link_libraries(trishake_ddsclient PUBLIC trishake_wire trishake_client trishake_model Threads::Threads)

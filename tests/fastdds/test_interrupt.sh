@@ -2,7 +2,8 @@
 # SIGINT to a Fast DDS submitter aborts its request on the daemon (a run
 # must not go on without its client) and the submitter exits 6; a daemon
 # that shuts down fails its requests (exit 6, SHUTDOWN); a daemon that dies
-# is noticed (exit 7, "went away") once its lease ends.
+# is noticed by its silence (exit 7, "went away") by the submitter and a
+# monitor.
 . "$(dirname "$0")/fast.sh"
 DDS=$(dirname "$0")/../dds
 RUN="--mode run --profile paper-1 --rate 1000 --ramp 0.2"
@@ -57,12 +58,34 @@ expect_exit 6 "$P" "down-run after the daemon's SIGTERM"
 grep -q "(SHUTDOWN)" "$WORK/down-run.err" || fail "down-run: $(cat "$WORK/down-run.err")"
 echo "ok daemon shutdown: $(cat "$WORK/down-run.err")"
 
-# The daemon dies (SIGKILL): no goodbye; its lease (10 s) runs out.
+# The daemon dies (SIGKILL): no goodbye. Its BenchState stream stops, and
+# the Fast DDS submitter and monitor say so within about 1.1 s (1 s of
+# silence + a 0.1 s check), long before its participant's lease (10 s)
+# would end. Bound: 3 s, for a loaded CI machine.
+BOUND_S=3
 start_daemon 87 --log-level debug
+spawn timeout 40 "$BIN/trishake-fastdds" monitor --domain "$DOMAIN" --duration 35 --csv \
+  >"$WORK/gone-mon.csv" 2>"$WORK/gone-mon.err"
+P_MON=$LAST
 # shellcheck disable=SC2086
 submit_until gone-run REQ_RUNNING 10 $RUN --duration 30
+sleep 0.5
+t_kill=$(date +%s.%N)
 kill -KILL "$DPID"
 expect_exit 7 "$P" "gone-run after the daemon died"
-grep -q "went away" "$WORK/gone-run.err" || fail "gone-run: $(cat "$WORK/gone-run.err")"
+t_run=$(date +%s.%N)
+expect_exit 7 "$P_MON" "the monitor after the daemon died"
+t_mon=$(date +%s.%N)
+grep -q "went away (its bench state stopped" "$WORK/gone-run.err" ||
+  fail "gone-run: $(cat "$WORK/gone-run.err")"
+grep -q "went away (its bench state stopped" "$WORK/gone-mon.err" ||
+  fail "monitor: $(cat "$WORK/gone-mon.err")"
+grep -q ",BENCH_RUNNING," "$WORK/gone-mon.csv" || fail "the monitor never saw the run: $(head -5 "$WORK/gone-mon.csv")"
 [ ! -e "$WORK/gone-run.csv" ] || fail "gone-run left an output file"
-echo "ok daemon killed: $(cat "$WORK/gone-run.err")"
+dt_run=$(awk -v a="$t_kill" -v b="$t_run" 'BEGIN { printf "%.2f", b - a }')
+dt_mon=$(awk -v a="$t_kill" -v b="$t_mon" 'BEGIN { printf "%.2f", b - a }')
+for t in "$dt_run" "$dt_mon"; do
+  awk -v t="$t" -v b="$BOUND_S" 'BEGIN { exit !(t < b) }' || fail "a client took $t s to notice"
+done
+echo "ok daemon killed: submit exited 7 after $dt_run s, monitor after $dt_mon s (bound $BOUND_S s):" \
+  "$(cat "$WORK/gone-run.err")"

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "trishake/client.h"
 
 /* Reads (does not take) every ServerInfo; calls `each` for those of
  * `bench` (NULL: all). Returns how many matched. */
@@ -124,6 +125,5 @@ bool tsdc_server_gone(tsdc_session *s) {
   const double now = tsdc_now_s();
   if (s->state_seen_s == 0)
     s->state_seen_s = now; /* the silence counts from the first look */
-  const double periods_s = 3.0 / s->info_rate_hz;
-  return now - s->state_seen_s > (periods_s > TSDC_SILENCE_S ? periods_s : TSDC_SILENCE_S);
+  return now - s->state_seen_s > tsc_server_silence_s(s->info_rate_hz);
 }

@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -48,7 +49,8 @@ static const char monitor_help[] =
     "  --csv             machine-readable output, see above\n"
     "  -h, --help        this help\n"
     "\n"
-    "Exit status: 0 done, 1 error, 2 bad input.\n";
+    "Exit status: 0 done, 1 error, 2 bad input, 7 the server of --bench went away (its\n"
+    "bench state stopped for 1 s, or 3 of its periods: it died or stopped).\n";
 
 // The C monitor's clock for status and info rows: CLOCK_MONOTONIC, s.
 static double monotonic_s() {
@@ -157,22 +159,36 @@ static int monitor(const NetOptions &net, double duration_s, bool csv, double ev
   // duration 0: until a signal (the deadline is then a year away).
   const auto end = deadline_in(duration_s > 0 ? duration_s : 365.0 * 86400.0);
   trishake::ServerInfo info;
+  std::optional<trishake::ServerInfo> server; // the bench's daemon, once seen
+  StateWatch watch(net.bench_id);
   trishake::RequestStatus status;
   trishake::BenchState state;
   while (!stop.requested() && Clock::now() < end) {
     session.wait(end);
     // The order of the C monitor: description, statuses, states.
     while (take_next(info_reader, &info))
-      if (info.bench_id() == net.bench_id)
+      if (info.bench_id() == net.bench_id) {
         out.info(info);
+        server = info;
+      }
     while (take_next(status_reader, &status))
       if (status.bench_id() == net.bench_id)
         out.status(status);
-    while (take_next(state_reader, &state))
+    while (take_next(state_reader, &state)) {
+      watch.note(state);
       if (state.bench_id() == net.bench_id)
         out.state(state);
+    }
     if (std::fflush(stdout) != 0)
       return TSC_EXIT_ERROR;
+    // Watched once its BenchState writer has matched ours (discovered
+    // with, but not always at the same moment as, its ServerInfo).
+    if (watch.gone(server && Session::matched(state_reader) > 0 ? &*server : nullptr)) {
+      error(monitor_cmd,
+            "the server of bench \"%s\" went away (its bench state stopped: it died or stopped)",
+            net.bench_id.c_str());
+      return TSC_EXIT_TIMEOUT;
+    }
   }
   return TSC_EXIT_OK;
 }

@@ -2,6 +2,8 @@
 
 #include <thread>
 
+#include "trishake/client.h"
+
 namespace tsf {
 
 namespace dds = eprosima::fastdds::dds;
@@ -50,6 +52,19 @@ const trishake::ServerInfo *Servers::wait_for(const std::string &bench_id,
     // Discovery takes milliseconds; no need to spin.
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+void StateWatch::note(const trishake::BenchState &st) {
+  if (st.bench_id() == bench_)
+    seen_ = Clock::now();
+}
+
+bool StateWatch::gone(const trishake::ServerInfo *info) {
+  if (!info)
+    return false;
+  if (seen_ == Clock::time_point{})
+    seen_ = Clock::now(); // the silence counts from the first look
+  return seconds_since(seen_) > tsc_server_silence_s(info->monitor_rate_hz());
 }
 
 } // namespace tsf

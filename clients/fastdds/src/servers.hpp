@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "session.hpp"
 
@@ -35,6 +36,25 @@ private:
   // Instance handle -> bench, to forget a daemon whose instance is no
   // longer alive (a disposal carries no data, only the handle).
   std::map<eprosima::fastrtps::rtps::InstanceHandle_t, std::string> bench_of_;
+};
+
+// Whether a daemon that was there still is, by its BenchState stream: the
+// rule of every trishake client (tsc_server_silence_s, trishake/client.h),
+// so that a daemon killed without a goodbye is noticed in about a second
+// rather than when its participant's lease ends (10 s).
+class StateWatch {
+public:
+  explicit StateWatch(std::string bench_id) : bench_(std::move(bench_id)) {}
+  // A BenchState sample taken (of any bench).
+  void note(const trishake::BenchState &st);
+  // True once the stream of the daemon `info` describes (null: none known
+  // yet, false) has been silent for too long, counted from the last sample
+  // or, before the first, from the first call.
+  bool gone(const trishake::ServerInfo *info);
+
+private:
+  std::string bench_;
+  Clock::time_point seen_{};
 };
 
 } // namespace tsf

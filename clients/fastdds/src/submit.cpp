@@ -52,14 +52,16 @@ Submitter::Submitter(Session &s, Identity &who)
       // only once its result writers have matched readers of the requesting
       // participant, and a status only reaches a reader that exists.
       command_(s.reader(Topic::command, who.reply_partition())),
-      force_(s.reader(Topic::force, who.reply_partition())), request_(s.writer(Topic::request)),
+      force_(s.reader(Topic::force, who.reply_partition())), state_(s.reader(Topic::bench_state)),
+      request_(s.writer(Topic::request)),
       control_(s, who) {}
 
 const trishake::ServerInfo *Submitter::connect(const std::string &bench_id,
                                                Clock::time_point deadline) {
   return servers_.wait_for(bench_id, deadline, [this] {
     return Session::matched(request_) > 0 && Session::matched(status_) > 0 &&
-           Session::matched(command_) > 0 && Session::matched(force_) > 0 && control_.matched();
+           Session::matched(command_) > 0 && Session::matched(force_) > 0 &&
+           Session::matched(state_) > 0 && control_.matched();
   });
 }
 
@@ -127,13 +129,20 @@ Outcome Submitter::run(const trishake::ProfileRequest &rq, std::FILE *out, doubl
         "DataWriter::write(ProfileRequest)");
   o.written_at = Clock::now();
   Clock::time_point deadline = deadline_in(timeout_s), final_at{}, block_at{};
-  auto next_alive_check = deadline_in(0.5);
+  auto next_alive_check = deadline_in(0.1);
+  StateWatch watch(rq.bench_id());
+  const trishake::ServerInfo *server = servers_.find(rq.bench_id()); // from connect()
+  trishake::BenchState state;
   bool aborting = false;
   uint64_t shown_samples = 0;
   uint32_t shown_seq = 0;
   for (;;) {
     bool more = false, took = false;
     const bool ok = drain(rq, &results, &o, &more, &took);
+    // Taken on every pass, not only at the checks: a reader left holding
+    // data would keep the session's wait from sleeping.
+    while (take_next(state_, &state))
+      watch.note(state);
     const auto now = Clock::now();
     if (took)
       block_at = now;
@@ -199,10 +208,12 @@ Outcome Submitter::run(const trishake::ProfileRequest &rq, std::FILE *out, doubl
       return o;
     }
     if (now >= next_alive_check) {
-      next_alive_check = deadline_in(0.5);
-      if (Session::matched(status_) == 0) {
+      next_alive_check = deadline_in(0.1);
+      const bool silent = watch.gone(server);
+      if (silent || Session::matched(status_) == 0) {
         o.exit_status = TSC_EXIT_TIMEOUT;
-        o.message = "the server of bench \"" + rq.bench_id() + "\" went away";
+        o.message = "the server of bench \"" + rq.bench_id() + "\" went away" +
+                    (silent ? " (its bench state stopped: it died or stopped)" : "");
         return o;
       }
     }

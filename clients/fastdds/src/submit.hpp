@@ -39,12 +39,13 @@ struct Outcome {
 class Submitter {
 public:
   // Creates the readers (ServerInfo, statuses, results in `who`'s reply
-  // partition), then the request writer and the control endpoints.
+  // partition, BenchState to know the daemon is alive), then the request
+  // writer and the control endpoints.
   Submitter(Session &s, Identity &who);
 
   // Waits (until the deadline) for the ServerInfo of bench_id's daemon and
-  // for its request reader, status writer, shared result writers and
-  // control endpoints to match ours: a volatile request written before the
+  // for its request reader, status writer, shared result writers, bench
+  // state writer and control endpoints to match ours: a volatile request written before the
   // daemon's reader matched would be lost. Returns the daemon's description,
   // or null on timeout or stop.
   const trishake::ServerInfo *connect(const std::string &bench_id, Clock::time_point deadline);
@@ -67,7 +68,7 @@ private:
   Session &session_;
   Identity &who_;
   Servers servers_;
-  eprosima::fastdds::dds::DataReader *status_, *command_, *force_;
+  eprosima::fastdds::dds::DataReader *status_, *command_, *force_, *state_;
   eprosima::fastdds::dds::DataWriter *request_;
   Controller control_;
 };

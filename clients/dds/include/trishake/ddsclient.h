@@ -87,12 +87,10 @@ tsdc_outcome tsdc_wait_server(tsdc_session *s, double timeout_s, tsdc_server_inf
                               char *err, size_t err_size);
 
 /* Whether the server of the session's bench, known before (tsdc_wait_server
- * or a monitor that saw its ServerInfo), has gone: its BenchState stream,
- * published every 1/monitor_rate_hz whatever the bench does, has been
- * silent for TSDC_SILENCE_S (or 3 periods, if longer): it died (SIGKILL, a
- * lost host) or stopped. Call it often (every 0.1 s); not for
+ * or a monitor that saw its ServerInfo), has gone: its BenchState stream
+ * has been silent for tsc_server_silence_s (trishake/client.h): it died
+ * (SIGKILL, a lost host) or stopped. Call it often (every 0.1 s); not for
  * TSDC_ANY_BENCH. */
-#define TSDC_SILENCE_S 1.0
 bool tsdc_server_gone(tsdc_session *s);
 
 /* Every ServerInfo on the domain (any bench), waiting up to wait_s for the

@@ -47,6 +47,16 @@ typedef enum tsc_exit {
  * --help), or NULL for a status not in the table. */
 const char *tsc_exit_description(int status);
 
+/* A daemon publishes its BenchState every 1/monitor_rate_hz (its
+ * ServerInfo says at what rate) whatever its bench does, and says goodbye
+ * when it stops. A client that has seen its daemon and then no BenchState
+ * of its bench for tsc_server_silence_s(rate) seconds takes it as gone (it
+ * died, or its host was lost) and exits TSC_EXIT_TIMEOUT: three periods,
+ * at least TSC_SERVER_SILENCE_MIN_S. The one rule of every client, of
+ * either vendor. Returns the floor for monitor_rate_hz <= 0 (unknown). */
+#define TSC_SERVER_SILENCE_MIN_S 1.0
+double tsc_server_silence_s(double monitor_rate_hz);
+
 /* ------------------------------------------------------------------------ */
 /* Profile options                                                          */
 
