@@ -18,6 +18,15 @@ void tsc_cli_error(const char *cmd, const char *fmt, ...) {
   (void)fprintf(stderr, "trishake %s: %s\n", cmd, msg);
 }
 
+int tsc_cli_motion_opt(const char *cmd, tsc_profile_args *profile, tsc_record_args *record, int c,
+                       const char *arg) {
+  char err[256];
+  const int st = tsc_record_is_opt(c) ? tsc_record_opt(record, c, arg, err, sizeof err)
+                                      : tsc_profile_opt(profile, c, arg, err, sizeof err);
+  if (st != TSC_EXIT_OK) tsc_cli_error(cmd, "%s", err);
+  return st;
+}
+
 int tsc_cli_bad_option(const char *cmd, int c, char **argv) {
   /* getopt_long leaves the offending word at argv[optind - 1] when it is a
    * long option; a short one may sit inside a cluster ("-hz"), where only

@@ -69,13 +69,8 @@ static int tsc__predict_parse(tsc__predict_opts *o, int argc, char **argv) {
     case ':':
       return tsc_cli_bad_option(tsc__predict_cmd, c, argv);
     default: {
-      char err[256];
-      int st = tsc_record_is_opt(c) ? tsc_record_opt(&o->record, c, optarg, err, sizeof err)
-                                    : tsc_profile_opt(&o->profile, c, optarg, err, sizeof err);
-      if (st != TSC_EXIT_OK) {
-        tsc_cli_error(tsc__predict_cmd, "%s", err);
-        return st;
-      }
+      int st = tsc_cli_motion_opt(tsc__predict_cmd, &o->profile, &o->record, c, optarg);
+      if (st != TSC_EXIT_OK) return st;
     }
     }
   }

@@ -60,15 +60,6 @@ static int tsc__replay_mode(tsc_replay_opts *o, const char *arg) {
   return TSC_EXIT_OK;
 }
 
-/* A profile or record option (everything but --record itself). */
-static int tsc__replay_shared_opt(tsc_replay_opts *o, int c, const char *arg) {
-  char err[256];
-  const int st = tsc_record_is_opt(c) ? tsc_record_opt(&o->record, c, arg, err, sizeof err)
-                                      : tsc_profile_opt(&o->profile, c, arg, err, sizeof err);
-  if (st != TSC_EXIT_OK) tsc_cli_error(tsc__replay_cmd, "%s", err);
-  return st;
-}
-
 static int tsc__replay_parse(tsc_replay_opts *o, tsc_replay_inputs *in, int argc, char **argv) {
   static const struct option longopts[] = {
       TSC_PROFILE_LONG_OPTIONS,
@@ -99,7 +90,7 @@ static int tsc__replay_parse(tsc_replay_opts *o, tsc_replay_inputs *in, int argc
     } else if (c == '?' || c == ':') {
       st = tsc_cli_bad_option(tsc__replay_cmd, c, argv);
     } else {
-      st = tsc__replay_shared_opt(o, c, optarg);
+      st = tsc_cli_motion_opt(tsc__replay_cmd, &o->profile, &o->record, c, optarg);
     }
   }
   for (int i = optind; st == TSC_EXIT_OK && i < argc; i++)

@@ -8,6 +8,7 @@
 #define TRISHAKE_COMMANDS_H
 
 #include "trishake/client.h"
+#include "trishake/client_record.h"
 #include "trishake/model.h"
 
 int tsc_cmd_predict(int argc, char **argv);
@@ -32,6 +33,13 @@ void tsc_cli_error(const char *cmd, const char *fmt, ...) __attribute__((format(
  * return `c` for the argv it was parsing (call right after, optind intact;
  * the optstring must start with ':'). Returns TSC_EXIT_USAGE. */
 int tsc_cli_bad_option(const char *cmd, int c, char **argv);
+
+/* Takes getopt_long's return `c`, one of the profile or record options
+ * (TSC_PROFILE_LONG_OPTIONS, TSC_RECORD_LONG_OPTIONS), with its argument
+ * into `profile` or `record`. Returns TSC_EXIT_OK, or the option's error
+ * status having printed its message for `cmd`. */
+int tsc_cli_motion_opt(const char *cmd, tsc_profile_args *profile, tsc_record_args *record, int c,
+                       const char *arg);
 
 /* Loads the robot file `path` (NULL: tsk_robot_default()) and builds its
  * model. Returns TSC_EXIT_OK, TSC_EXIT_ERROR (file unreadable) or
