@@ -24,7 +24,12 @@ cleanup() {
     [ $alive = 0 ] && break
     sleep 0.1; i=$((i + 1))
   done
-  for p in $PIDS; do kill -KILL "$p" 2>/dev/null; done
+  # What is left is killed with its children: a client run under `timeout`
+  # that ignores the forwarded SIGTERM (seen: one spinning inside Fast DDS)
+  # would outlive a killed `timeout`.
+  for p in $PIDS; do
+    kill -KILL $(cat "/proc/$p/task/$p/children" 2>/dev/null) "$p" 2>/dev/null
+  done
   wait 2>/dev/null
   [ -n "${KEEP_WORK:-}" ] || rm -rf "$WORK"
 }

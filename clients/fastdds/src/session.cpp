@@ -133,6 +133,14 @@ Session::Session(const NetOptions &net, const std::string &participant_name, Sto
 }
 
 Session::~Session() {
+  if (asserter_.joinable()) {
+    {
+      std::lock_guard<std::mutex> g(asserter_lock_);
+      asserter_stop_ = true;
+    }
+    asserter_wake_.notify_all();
+    asserter_.join();
+  }
   // Conditions first: a StatusCondition belongs to its reader and goes
   // with it.
   for (dds::Condition *c : attached_)
@@ -185,8 +193,20 @@ dds::Subscriber *Session::subscriber(const std::string &partition) {
 }
 
 dds::DataWriter *Session::writer(Topic t) {
-  return created(publisher_->create_datawriter(topic(t), writer_qos(t)),
-                 std::string("create_datawriter ") + topic_name(t));
+  dds::DataWriter *w = created(publisher_->create_datawriter(topic(t), writer_qos(t)),
+                               std::string("create_datawriter ") + topic_name(t));
+  if (!asserter_.joinable()) {
+    // A thread of this process, not Fast DDS's: the daemon sees a client
+    // that hangs as lost too, as it does the Cyclone clients.
+    asserter_ = std::thread([this] {
+      std::unique_lock<std::mutex> g(asserter_lock_);
+      while (!asserter_stop_) {
+        report(participant_->assert_liveliness(), "DomainParticipant::assert_liveliness");
+        asserter_wake_.wait_for(g, std::chrono::milliseconds(assert_ms));
+      }
+    });
+  }
+  return w;
 }
 
 dds::DataReader *Session::reader(Topic t, const std::string &partition) {

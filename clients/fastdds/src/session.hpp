@@ -7,9 +7,12 @@
 #define TSF_SESSION_HPP
 
 #include <chrono>
+#include <condition_variable>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -54,7 +57,8 @@ public:
   Session(const Session &) = delete;
   Session &operator=(const Session &) = delete;
 
-  // In the default partition.
+  // In the default partition. The first writer starts the thread that
+  // asserts the participant's liveliness every assert_ms (wire.hpp).
   eprosima::fastdds::dds::DataWriter *writer(Topic t);
   // In the default partition, and in `partition` too when it is not empty.
   eprosima::fastdds::dds::DataReader *reader(Topic t, const std::string &partition = "");
@@ -95,6 +99,11 @@ private:
   bool guard_attached_ = false;
   bool secure_ = false;
   eprosima::fastdds::dds::WaitSet waitset_;
+  // The liveliness thread, and how the destructor stops it.
+  std::thread asserter_;
+  std::mutex asserter_lock_;
+  std::condition_variable asserter_wake_;
+  bool asserter_stop_ = false;
 };
 
 // Takes the next sample with valid data (skipping dispose/unregister

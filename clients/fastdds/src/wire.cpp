@@ -86,6 +86,13 @@ dds::DataWriterQos writer_qos(Topic t) {
   // A client writes only requests and controls: KEEP_ALL, volatile, as the
   // daemon's readers of them (qos.c: TSW_REQUEST, TSW_CONTROL).
   dds::DataWriterQos q = reliable<dds::DataWriterQos>(0, dds::VOLATILE_DURABILITY_QOS);
+  q.liveliness().kind = dds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS;
+  // (Duration_t from seconds: its (sec, nanosec) form takes nanosec < 1e9
+  // only, and 1e9 of them made create_datawriter spin.)
+  q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(writer_lease_ms / 1000.0);
+  // Fast DDS sends a participant's manual assertions at this period (the
+  // smallest of its writers'); infinite, the default, would send none.
+  q.liveliness().announcement_period = eprosima::fastrtps::Duration_t(assert_ms / 1000.0);
   if (t == Topic::request) {
     // Every request is an instance of its own (key bench_id, request_id),
     // written once. Measured with Fast DDS 2.9.1: the default max_instances

@@ -40,6 +40,13 @@ constexpr const char *reply_partition_prefix = "trishake.reply.";
 // (TSW_BENCH_PARTITION_PREFIX of idl/include/trishake/wire.h).
 constexpr const char *bench_partition_prefix = "trishake.bench.";
 
+// Liveliness of this client's writers (request, control): MANUAL_BY_PARTICIPANT
+// with this lease, asserted for the participant every assert_ms by
+// Session's thread, so that the daemon knows within about a second that the
+// client died (TSW_WRITER_LEASE_MS and TSW_ASSERT_MS of
+// idl/include/trishake/wire.h; the daemon's reader requests the default).
+constexpr int writer_lease_ms = 1000, assert_ms = 100;
+
 // QoS of this client's writers (request, control) and readers (all other
 // topics), matching what the daemon offers and requests.
 eprosima::fastdds::dds::DataWriterQos writer_qos(Topic t);
