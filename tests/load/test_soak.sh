@@ -16,6 +16,13 @@
 . "$(dirname "$0")/../dds/harness.sh"
 SOAK_S=${TRISHAKE_SOAK_S:-180}
 SLACK_KB=${RSS_SLACK_KB:-8192}
+# Under AddressSanitizer freed memory waits in a quarantine of up to 256 MB
+# before reuse, so the daemon's RSS climbed for the whole sanitized soak
+# (seen: 308 MB after the warm-up, 351 MB at the peak) whatever it leaked.
+# A 16 MB quarantine fills within the warm-up (then: 65 MB, flat), and the
+# RSS check means the same there as in the plain build.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=16"
+export ASAN_OPTIONS
 N_PREDICT=8
 N_MONITOR=32
 start_daemon 140

@@ -15,7 +15,10 @@ spawn timeout 30 "$BIN/trishake-fastdds" monitor --domain $D --secure "$PKI/moni
   >"$WORK/fmon.out"
 FMON=$LAST
 operator_predicts tf
-tf status --domain $D --secure "$PKI/monitor" --wait 5 | grep -q "^bench-1 " ||
+# --wait 10: a new secure participant's handshakes with the daemon (and
+# the monitor already running) took more than 5 s once under ASan beside
+# another test on 2 cores.
+tf status --domain $D --secure "$PKI/monitor" --wait 10 | grep -q "^bench-1 " ||
   fail "Fast DDS monitor does not see the bench"
 tf abort --domain $D --secure "$PKI/operator" --timeout 5 >/dev/null ||
   fail "Fast DDS operator abort (nothing to abort) failed"
