@@ -69,7 +69,13 @@ spawn timeout 40 "$BIN/trishake-fastdds" monitor --domain "$DOMAIN" --duration 3
 P_MON=$LAST
 # shellcheck disable=SC2086
 submit_until gone-run REQ_RUNNING 10 $RUN --duration 30
-sleep 0.5
+# Killed once the monitor follows the run (its bench-state reader matched:
+# under ASan on a loaded host that took longer than the 0.5 s it once had).
+n=0
+until grep -q ",BENCH_RUNNING," "$WORK/gone-mon.csv"; do
+  n=$((n + 1)); [ $n -gt 100 ] && fail "the monitor never saw the run"
+  sleep 0.1
+done
 t_kill=$(date +%s.%N)
 kill -KILL "$DPID"
 expect_exit 7 "$P" "gone-run after the daemon died"
@@ -80,7 +86,6 @@ grep -q "went away (its bench state stopped" "$WORK/gone-run.err" ||
   fail "gone-run: $(cat "$WORK/gone-run.err")"
 grep -q "went away (its bench state stopped" "$WORK/gone-mon.err" ||
   fail "monitor: $(cat "$WORK/gone-mon.err")"
-grep -q ",BENCH_RUNNING," "$WORK/gone-mon.csv" || fail "the monitor never saw the run: $(head -5 "$WORK/gone-mon.csv")"
 [ ! -e "$WORK/gone-run.csv" ] || fail "gone-run left an output file"
 dt_run=$(awk -v a="$t_kill" -v b="$t_run" 'BEGIN { printf "%.2f", b - a }')
 dt_mon=$(awk -v a="$t_kill" -v b="$t_mon" 'BEGIN { printf "%.2f", b - a }')
