@@ -1,9 +1,9 @@
 /* Liveliness: a participant's, asserted from a thread of its own, and
  * keeping which writers a reader has lost. A client's writers offer
- * MANUAL_BY_PARTICIPANT liveliness with a lease of TSW_WRITER_LEASE_MS
- * (qos.c), asserted here every TSW_ASSERT_MS: 0.75 s of margin. AUTOMATIC
- * liveliness was tried first: Cyclone 0.10 asserts it every 0.8 lease, a
- * 1 s lease then has 0.2 s of margin. */
+ * AUTOMATIC liveliness with a lease of TSW_WRITER_LEASE_MS (qos.c); Cyclone
+ * 0.10 asserts that by itself only every 0.8 lease (0.16 s of margin), so
+ * this thread asserts the participant every TSW_ASSERT_MS: each assertion
+ * is a message, and any message renews an automatic lease on arrival. */
 #define _GNU_SOURCE /* pthread_setname_np, syscall(SYS_gettid) */
 #include <pthread.h>
 #include <sys/syscall.h>

@@ -1,7 +1,7 @@
 /* The threads that carry liveliness, raised above the rest of the process
- * and of the machine's ordinary work: Cyclone's receive threads and
- * dq.builtins renew a peer's lease when its assertion arrives, its gc
- * thread expires leases, tev sends heartbeats and acknowledgements, and our
+ * and of the machine's ordinary work: Cyclone's receive threads renew a
+ * peer's (automatic) lease when any message of it arrives, its gc thread
+ * expires leases, tev sends heartbeats and acknowledgements, and our
  * asserting thread sends the assertions. On a machine whose cores are busy with other
  * processes at the same nice, a lapse seen by a peer is then a process
  * that cannot run at all, not one waiting its turn behind a compiler. */
@@ -18,12 +18,11 @@
 #include "trishake/wire.h"
 
 /* Cyclone 0.10's thread names (ddsi's create_thread calls); "recvUC" and
- * "recvMC" exist when it has one receive thread per socket. A peer's
- * liveliness assertions (PMD messages) are handled on "dq.builtins", behind
- * the discovery of new participants, so it carries liveliness too. */
+ * "recvMC" exist when it has one receive thread per socket. Not
+ * "dq.builtins": it handles discovery, which need not preempt a run. */
 static bool carries_liveliness(const char *comm) {
-  static const char *const names[] = {"recv", "recvUC", "recvMC", "tev",
-                                      "gc",   "dq.builtins", TSW_ALIVE_THREAD};
+  static const char *const names[] = {"recv", "recvUC", "recvMC", "tev", "gc",
+                                      TSW_ALIVE_THREAD};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
     if (strcmp(comm, names[i]) == 0)
       return true;

@@ -88,11 +88,15 @@ dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
   /* The table's writers likewise, with a shorter lease: the daemon ends a
    * run whose table died within 1 s (REASON_TABLE_LOST), whatever the block
    * size; a table's host runs little else. */
+  /* AUTOMATIC, not MANUAL_BY_PARTICIPANT: Cyclone renews a peer's
+   * automatic lease in its receive thread on every message from the peer
+   * (our assertions, its heartbeats and acknowledgements, its data), but a
+   * manual one only when dq.builtins handles the assertion, behind the
+   * discovery of every participant that joins meanwhile (wire.h). */
   if (t == TSW_REQUEST || t == TSW_CONTROL || t == TSW_BENCH_STATE)
-    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT,
-                        DDS_MSECS(TSW_WRITER_LEASE_MS));
+    dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(TSW_WRITER_LEASE_MS));
   else if (t == TSW_FEEDBACK || t == TSW_TABLE_STATE)
-    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT, DDS_MSECS(TSW_TABLE_LEASE_MS));
+    dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(TSW_TABLE_LEASE_MS));
   return q;
 }
 

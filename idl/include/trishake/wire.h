@@ -59,12 +59,14 @@ enum { TSW_RESULT_DEPTH = 512, TSW_STATUS_DEPTH = 32 };
  * client takes them, see server/README.md "QoS"). */
 enum { TSW_READER_BLOCKS = 16 };
 
-/* Liveliness: a client's writers (requests, controls) offer
- * MANUAL_BY_PARTICIPANT with this lease (ms), and its participant asserts it
- * every TSW_ASSERT_MS from a thread (tsw_liveliness_start): the daemon takes
- * a request writer silent for the lease as a lost client (server/README.md,
- * "Faults"). The daemon's BenchState writer likewise: its table takes it
- * silent for the lease as its daemon lost (table/README.md, "Safety"). */
+/* Liveliness: a client's writers (requests, controls) offer AUTOMATIC
+ * liveliness with this lease (ms), and its participant asserts itself every
+ * TSW_ASSERT_MS from a thread (tsw_liveliness_start). A peer renews the
+ * lease on any message from the participant, in its receive thread; a
+ * lapse removes the whole participant. The daemon takes a request writer
+ * gone for the grace below as a lost client (server/README.md, "Faults").
+ * The daemon's BenchState writer likewise: its table takes it gone as its
+ * daemon lost (table/README.md, "Safety"). */
 enum { TSW_WRITER_LEASE_MS = 800, TSW_ASSERT_MS = 50 };
 /* The table's writers (FeedbackBlock, TableState): the same, with this lease. */
 enum { TSW_TABLE_LEASE_MS = 500 };
