@@ -24,8 +24,12 @@ spawn sh -c 'i=0; while [ $i -lt 200 ]; do
     i=$((i + 1)); done' "$BIN"
 wait_for_log "big-0 from" 20 || fail "the first large prediction never arrived"
 
+# What it assumes: the large predictions go on while the runs do, two of
+# them at least. Under ASan with a busy loop per core one took longer than
+# the 20 runs: then the runs go on (at most 3 N) until the second arrives.
+big_so_far() { grep -c "big-[0-9]* from" "$WORK/daemon.log"; }
 i=0
-while [ $i -lt "$N" ]; do
+while [ $i -lt "$N" ] || { [ "$(big_so_far)" -lt 2 ] && [ $i -lt $((3 * N)) ]; }; do
   # Each run starts while a large pass is under way (or its delivery).
   timeout 60 "$BIN/trishake" submit --domain "$DOMAIN" --mode run --profile paper-1 --rate 1000 \
     --duration 1 --ramp 0.2 --request-id "live-$i" --out /dev/null 2>"$WORK/live-$i.err" ||
@@ -35,6 +39,6 @@ done
 if grep -q "CLIENT_LOST\|: client .* lost at" "$WORK/daemon.log"; then
   fail "a live client was taken for lost: $(grep -m 3 "CLIENT_LOST\|: client .* lost at" "$WORK/daemon.log")"
 fi
-big=$(grep -c "big-[0-9]* from" "$WORK/daemon.log")
-[ "$big" -ge 2 ] || fail "only $big large predictions ran beside the runs"
-echo "ok $N runs done under $CORES hogs and $big predictions of 1.2 M samples; no client taken for lost"
+big=$(big_so_far)
+[ "$big" -ge 2 ] || fail "only $big large predictions ran beside $i runs"
+echo "ok $i runs done under $CORES hogs and $big predictions of 1.2 M samples; no client taken for lost"

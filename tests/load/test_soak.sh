@@ -9,7 +9,7 @@
 #   - every monitor saw every request finish (the statuses are reliable: as
 #     many REQ_DONE as requests made) and a strictly increasing state stream;
 #   - the daemon's RSS flat: after a warm-up (first third) it grows by less
-#     than RSS_SLACK_KB (default 8192) to the end;
+#     than RSS_SLACK_KB (default 8192) to the end (soaks of 60 s or more);
 #   - the daemon stops cleanly on SIGTERM (exit 0; under ASan its leak check
 #     runs at that exit and would fail it).
 # Prints the latency figures of every client, the RSS series and the totals.
@@ -93,6 +93,14 @@ done
 echo "ok $N_MONITOR monitors: each saw all $want requests finish"
 
 echo "daemon RSS (s kB):" $(tr '\n' ';' <"$WORK/rss.log")
+# The check assumes the warm-up (ASan's quarantine, Cyclone's and the
+# daemon's pools filling) is over within the first third of the soak, 20 s
+# at least: under ASan with a busy loop per core it was not at 10 s of a
+# 20 s soak (peak at 15 s, then lower). A shorter soak (tools/dev stress's 20 s)
+# cannot tell a warm-up from growth: the series is printed, not judged.
+if [ "$SOAK_S" -lt 60 ]; then
+  echo "note: RSS not judged: a $SOAK_S s soak is too short to tell the warm-up from growth (60 s at least)"
+else
 awk -v slack="$SLACK_KB" -v soak="$SOAK_S" '
   BEGIN { n = 0 }
   NF == 2 { t[n] = $1; r[n] = $2; n++ }
@@ -103,6 +111,7 @@ awk -v slack="$SLACK_KB" -v soak="$SOAK_S" '
     printf "daemon_rss_kb_start: %d\ndaemon_rss_kb_after_warmup: %d (t = %d s)\ndaemon_rss_kb_end: %d\n", r[0], warm, t[i], last
     exit (last - warm > slack)
   }' "$WORK/rss.log" || fail "the daemon's RSS grew by more than $SLACK_KB kB after the warm-up"
+fi
 
 kill -TERM "$DPID"
 wait "$DPID"; st=$?
