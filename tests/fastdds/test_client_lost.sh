@@ -1,7 +1,7 @@
 #!/bin/sh
-# A Fast DDS submitter is SIGKILLed mid-run. Its writers offer the lease the
-# Cyclone clients offer (MANUAL_BY_PARTICIPANT, 0.8 s, asserted every 50 ms
-# by a thread of its own), so the daemon notices within ~1.1 s (0.8 s lease +
+# A Fast DDS submitter is SIGKILLed mid-run. Its writers offer the Cyclone
+# clients' lease (0.8 s; MANUAL_BY_PARTICIPANT, asserted every 50 ms by a
+# thread of its own), so the daemon notices within ~1.1 s (0.8 s lease +
 # 0.25 s grace + up to 50 ms) and, by the default policy, ramps the
 # run down to rest: REQ_FAILED / REASON_CLIENT_LOST. A Fast DDS submitter
 # that lives is never taken for lost (the other tests' runs complete).
