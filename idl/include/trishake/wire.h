@@ -96,9 +96,9 @@ void tsw_liveliness_stop(tsw_liveliness *l); /* NULL: no-op */
 
 /* The writers one reader has seen lose their liveliness or leave, kept by
  * a liveliness listener on that reader. A writer counts as lost once it has
- * stayed so for TSW_LOST_GRACE_MS, so that a momentary lapse (a reader
- * discovering a writer just before its first assertion) followed by an
- * alive-again is no loss. `on_change` (may be NULL) is told of every change, from
+ * stayed so for TSW_LOST_GRACE_MS, so that a momentary lapse followed by an
+ * alive-again (a foreign client's MANUAL_BY_PARTICIPANT writer; ours are
+ * AUTOMATIC, removed with their participant when they lapse) is no loss. `on_change` (may be NULL) is told of every change, from
  * a DDS thread. The set grows as writers are lost (no fixed bound: a lost
  * client forgotten would let its run go on); tsw_lost_prune keeps it to
  * the writers its owner still asks about. */
