@@ -1,9 +1,9 @@
-/* Liveliness: a participant's, asserted from a thread of its own, and
- * keeping which writers a reader has lost. A client's writers offer
- * AUTOMATIC liveliness with a lease of TSW_WRITER_LEASE_MS (qos.c); Cyclone
- * 0.10 asserts that by itself only every 0.8 lease (0.16 s of margin), so
- * this thread asserts the participant every TSW_ASSERT_MS: each assertion
- * is a message, and any message renews an automatic lease on arrival. */
+/* Liveliness: writers', asserted from a thread of their own, and keeping
+ * which writers a reader has lost. A client's writers offer
+ * MANUAL_BY_PARTICIPANT liveliness with a lease of TSW_WRITER_LEASE_MS
+ * (qos.c), asserted here every TSW_ASSERT_MS: 0.75 s of margin. AUTOMATIC
+ * liveliness was tried: Cyclone 0.10 asserts it every 0.8 lease (0.16 s of
+ * margin), and a lapse removes the peer's whole participant. */
 #define _GNU_SOURCE /* pthread_setname_np, syscall(SYS_gettid) */
 #include <pthread.h>
 #include <sys/syscall.h>
@@ -15,7 +15,8 @@
 #include "trishake/wire.h"
 
 struct tsw_liveliness {
-  dds_entity_t pp;
+  dds_entity_t wr[TSW_ALIVE_WRITERS_MAX];
+  size_t n;
   pthread_t thread;
   pthread_mutex_t lock;
   pthread_cond_t cond;
@@ -38,7 +39,11 @@ static void *assert_main(void *arg) {
     if (l->stop)
       break;
     pthread_mutex_unlock(&l->lock);
-    dds_return_t rc = dds_assert_liveliness(l->pp);
+    dds_return_t rc = 0;
+    for (size_t i = 0; i < l->n; i++) {
+      const dds_return_t r = dds_assert_liveliness(l->wr[i]);
+      if (r < 0) rc = r;
+    }
     if (rc < 0 && !reported) { /* once: peers will soon say we are gone */
       fprintf(stderr, "trishake: asserting DDS liveliness: %s\n", dds_strretcode(rc));
       reported = true;
@@ -49,11 +54,15 @@ static void *assert_main(void *arg) {
   return NULL;
 }
 
-tsw_liveliness *tsw_liveliness_start(dds_entity_t pp) {
+tsw_liveliness *tsw_liveliness_start(const dds_entity_t *writers, size_t n) {
+  if (n > TSW_ALIVE_WRITERS_MAX)
+    return NULL;
   tsw_liveliness *l = calloc(1, sizeof *l);
   if (!l)
     return NULL;
-  l->pp = pp;
+  for (size_t i = 0; i < n; i++)
+    l->wr[i] = writers[i];
+  l->n = n;
   pthread_condattr_t ca;
   bool ok = pthread_condattr_init(&ca) == 0;
   ok = ok && pthread_condattr_setclock(&ca, CLOCK_MONOTONIC) == 0;

@@ -1,6 +1,6 @@
 /* The threads that carry liveliness, raised above the rest of the process
  * and of the machine's ordinary work: Cyclone's receive threads renew a
- * peer's (automatic) lease when any message of it arrives, its gc thread
+ * peer's lease when its liveliness heartbeat arrives, its gc thread
  * expires leases, tev sends heartbeats and acknowledgements, and our
  * asserting thread sends the assertions. On a machine whose cores are busy with other
  * processes at the same nice, a lapse seen by a peer is then a process
@@ -19,7 +19,8 @@
 
 /* Cyclone 0.10's thread names (ddsi's create_thread calls); "recvUC" and
  * "recvMC" exist when it has one receive thread per socket. Not
- * "dq.builtins": it handles discovery, which need not preempt a run. */
+ * "dq.builtins": it handles discovery (and participants' assertions, which
+ * we do not use), which need not preempt a run. */
 static bool carries_liveliness(const char *comm) {
   static const char *const names[] = {"recv", "recvUC", "recvMC", "tev", "gc",
                                       TSW_ALIVE_THREAD};

@@ -71,7 +71,7 @@ static dds_qos_t *writer_qos(tsw_topic t, bool keep_all) {
 dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
   dds_qos_t *q = writer_qos(t, keep_all);
   /* A client's writers offer liveliness with a short lease, asserted for
-   * its participant by tsw_liveliness_start: the daemon then knows within
+   * its writers by tsw_liveliness_start: the daemon then knows within
    * about TSW_WRITER_LEASE_MS that a submitter died (SIGKILL, a lost host),
    * instead of at its participant's lease (10 s), and ramps its run down
    * (server/README.md, "Faults"). The daemon's readers request nothing
@@ -88,15 +88,16 @@ dds_qos_t *tsw_writer_qos(tsw_topic t, bool keep_all) {
   /* The table's writers likewise, with a shorter lease: the daemon ends a
    * run whose table died within 1 s (REASON_TABLE_LOST), whatever the block
    * size; a table's host runs little else. */
-  /* AUTOMATIC, not MANUAL_BY_PARTICIPANT: Cyclone renews a peer's
-   * automatic lease in its receive thread on every message from the peer
-   * (our assertions, its heartbeats and acknowledgements, its data), but a
-   * manual one only when dq.builtins handles the assertion, behind the
-   * discovery of every participant that joins meanwhile (wire.h). */
+  /* MANUAL_BY_PARTICIPANT, asserted writer by writer (liveliness.c): a
+   * lapse marks the writers not alive until the next assertion. An
+   * AUTOMATIC lease that lapses removes the peer's whole participant until
+   * its next discovery announcement (up to 30 s): a starved monitor then
+   * lost its daemon. */
   if (t == TSW_REQUEST || t == TSW_CONTROL || t == TSW_BENCH_STATE)
-    dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(TSW_WRITER_LEASE_MS));
+    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT,
+                        DDS_MSECS(TSW_WRITER_LEASE_MS));
   else if (t == TSW_FEEDBACK || t == TSW_TABLE_STATE)
-    dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(TSW_TABLE_LEASE_MS));
+    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT, DDS_MSECS(TSW_TABLE_LEASE_MS));
   return q;
 }
 

@@ -102,7 +102,7 @@ int tsd_dds_create(tsd_server *srv) {
   CHECK(srv, srv->wr_force = writer(srv, TSW_FORCE), "creating the force writer");
   CHECK(srv, srv->wr_state = writer(srv, TSW_BENCH_STATE), "creating the bench-state writer");
   /* Its lease (qos.c): the table stops a run by itself once it lapses. */
-  if (!(srv->alive = tsw_liveliness_start(srv->pp))) {
+  if (!(srv->alive = tsw_liveliness_start(&srv->wr_state, 1))) {
     tsd_logf(&srv->log, TSD_ERROR, "cannot start the liveliness thread");
     return -1;
   }

@@ -512,7 +512,8 @@ int tst_node_run(const tst_node_config *cfg, const volatile sig_atomic_t *stop) 
     goto out;
   }
   /* the daemon takes the table's writers silent for a lease as a lost table */
-  if (!(N.alive = tsw_liveliness_start(N.pp))) {
+  const dds_entity_t leased[2] = {N.wr_fb, N.wr_state};
+  if (!(N.alive = tsw_liveliness_start(leased, 2))) {
     fprintf(stderr, "trishake-table: cannot start the liveliness thread\n");
     goto out;
   }

@@ -251,13 +251,17 @@ int main(int argc, char **argv) {
   tt_stop_on_signals();
   dds_entity_t pp = tt_participant(&f.c);
   if (pp < 0) return 1;
-  /* the daemon takes the table's writers silent for a lease as a lost table */
-  tsw_liveliness *live = tsw_liveliness_start(pp);
   ft_daemon d = {0};
   int rc = 1;
-  if (!live)
+  tsw_liveliness *live = NULL;
+  if (entities(&f, &o, pp, &d) != 0) {
+    /* said */
+  } else if (!(live = tsw_liveliness_start((const dds_entity_t[]){f.wr_fb, f.wr_state, d.wr_state},
+                                           d.wr_state > 0 ? 3 : 2))) {
+    /* the daemon takes the table's writers silent for a lease as a lost
+     * table, a table its fake daemon's BenchState writer as a lost daemon */
     fprintf(stderr, "faketable: cannot start the liveliness thread\n");
-  else if (entities(&f, &o, pp, &d) == 0) {
+  } else {
     rc = serve(&f, &o, &d);
     printf("commands: %llu blocks, %llu samples, feedback: %llu blocks\n", f.cmd_blocks,
            f.cmd_samples, f.fb_blocks);

@@ -172,7 +172,11 @@ int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
   }
   /* The daemon takes a request writer that stays silent for a lease as a
    * lost client (server/README.md, "Faults"). */
-  if ((use & (TSDC_USE_SUBMIT | TSDC_USE_CONTROL)) && !(s->alive = tsw_liveliness_start(s->pp)))
+  dds_entity_t leased[2];
+  size_t n_leased = 0;
+  if (s->wr_request > 0) leased[n_leased++] = s->wr_request;
+  if (s->wr_control > 0) leased[n_leased++] = s->wr_control;
+  if (n_leased && !(s->alive = tsw_liveliness_start(leased, n_leased)))
     TRY(DDS_RETCODE_OUT_OF_RESOURCES, "starting the liveliness thread");
   return 0;
 }

@@ -59,14 +59,12 @@ enum { TSW_RESULT_DEPTH = 512, TSW_STATUS_DEPTH = 32 };
  * client takes them, see server/README.md "QoS"). */
 enum { TSW_READER_BLOCKS = 16 };
 
-/* Liveliness: a client's writers (requests, controls) offer AUTOMATIC
- * liveliness with this lease (ms), and its participant asserts itself every
- * TSW_ASSERT_MS from a thread (tsw_liveliness_start). A peer renews the
- * lease on any message from the participant, in its receive thread; a
- * lapse removes the whole participant. The daemon takes a request writer
- * gone for the grace below as a lost client (server/README.md, "Faults").
- * The daemon's BenchState writer likewise: its table takes it gone as its
- * daemon lost (table/README.md, "Safety"). */
+/* Liveliness: a client's writers (requests, controls) offer
+ * MANUAL_BY_PARTICIPANT with this lease (ms), and a thread asserts each of
+ * them every TSW_ASSERT_MS (tsw_liveliness_start): the daemon takes a
+ * request writer silent for the lease as a lost client (server/README.md,
+ * "Faults"). The daemon's BenchState writer likewise: its table takes it
+ * silent for the lease as its daemon lost (table/README.md, "Safety"). */
 enum { TSW_WRITER_LEASE_MS = 800, TSW_ASSERT_MS = 50 };
 /* The table's writers (FeedbackBlock, TableState): the same, with this lease. */
 enum { TSW_TABLE_LEASE_MS = 500 };
@@ -87,18 +85,26 @@ int tsw_thread_raise(pid_t tid);
  * raised, or a negative errno when it could raise none. */
 int tsw_dds_threads_raise(void);
 
-/* The asserting thread of participant pp: NULL when it cannot be started
- * (no memory, no thread). Stop it before deleting the participant. It raises
- * itself with tsw_thread_raise where allowed. */
+/* The asserting thread of n writers (at most TSW_ALIVE_WRITERS_MAX; the
+ * array is copied): every TSW_ASSERT_MS it asserts each one with
+ * dds_assert_liveliness, which Cyclone sends as a heartbeat carrying the
+ * liveliness flag to the writer's readers, whose receive thread renews the
+ * lease on it at once. (A participant's assertion, a PMD message, is
+ * handled on the peer's dq.builtins queue, behind the discovery of every
+ * participant that joins meanwhile: load_soak took a live submitter for
+ * lost so.) NULL when it cannot be started (no memory, no thread, too many
+ * writers). Stop it before deleting the writers. It raises itself with
+ * tsw_thread_raise where allowed. */
+enum { TSW_ALIVE_WRITERS_MAX = 4 };
 typedef struct tsw_liveliness tsw_liveliness;
-tsw_liveliness *tsw_liveliness_start(dds_entity_t pp);
+tsw_liveliness *tsw_liveliness_start(const dds_entity_t *writers, size_t n);
 void tsw_liveliness_stop(tsw_liveliness *l); /* NULL: no-op */
 
 /* The writers one reader has seen lose their liveliness or leave, kept by
  * a liveliness listener on that reader. A writer counts as lost once it has
- * stayed so for TSW_LOST_GRACE_MS, so that a momentary lapse followed by an
- * alive-again (a foreign client's MANUAL_BY_PARTICIPANT writer; ours are
- * AUTOMATIC, removed with their participant when they lapse) is no loss. `on_change` (may be NULL) is told of every change, from
+ * stayed so for TSW_LOST_GRACE_MS, so that a momentary lapse (a reader
+ * discovering a writer just before its first assertion) followed by an
+ * alive-again is no loss. `on_change` (may be NULL) is told of every change, from
  * a DDS thread. The set grows as writers are lost (no fixed bound: a lost
  * client forgotten would let its run go on); tsw_lost_prune keeps it to
  * the writers its owner still asks about. */
