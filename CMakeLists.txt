@@ -15,6 +15,7 @@ endif()
 option(TRISHAKE_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(TRISHAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRISHAKE_DDS "Build the DDS daemon and clients (needs Cyclone DDS)" ON)
+option(TRISHAKE_WEB "Build trishake-web, the lab's monitoring page (needs libmicrohttpd and npm's uPlot)" ON)
 option(TRISHAKE_TSAN "Build with ThreadSanitizer (the daemon's threads; not with TRISHAKE_SANITIZE)" OFF)
 option(TRISHAKE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; see tests/fuzz/README.md)" OFF)
 

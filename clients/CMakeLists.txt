@@ -10,3 +10,7 @@ if(TRISHAKE_DDS)
   add_subdirectory(fastdds)
 endif()
 # ---- end of Fast DDS client ---------------------------------------------
+# ---- trishake-web, the lab's monitoring page (issue 15) ------------------
+if(TRISHAKE_DDS AND TRISHAKE_WEB)
+  add_subdirectory(web)
+endif()

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "dds_cli.h"
+#include "trishake/ddsjson.h"
 
 static const char *const cmd = "status";
 
@@ -76,11 +77,8 @@ static const tsdc_table_info *table_of(const tables *tb, const char *bench_id) {
   return NULL;
 }
 
-/* What a table line shows of its mode and fault: "READY", "TRACKING". */
-static const char *mode_word(const tsdc_table_info *t) {
-  return tsw_table_mode_name(t->mode) + 6;
-}
-static const char *fault_word(const tsdc_table_info *t) { return tsw_reason_name(t->fault) + 7; }
+static const char *mode_word(const tsdc_table_info *t) { return tsdc_table_mode_word(t->mode); }
+static const char *fault_word(const tsdc_table_info *t) { return tsdc_reason_word(t->fault); }
 
 static void show_table(const tsdc_table_info *t, bool long_form) {
   printf("%s  table mode=%s plant=%s host=%s pid=%u version=%s request=%s executed=%llu "
@@ -98,23 +96,6 @@ static void show_table(const tsdc_table_info *t, bool long_form) {
          1e3 * p->tracking_limit_m, (unsigned)p->tracking_samples,
          (unsigned)p->saturation_samples, 1e3 * p->stroke_end_zone_m, p->rest_ramp_s,
          p->payload_mass_kg, p->payload_inertia_kgm2);
-}
-
-static json_t *table_json(const tsdc_table_info *t) {
-  const trishake_TableParams *p = &t->params;
-  return json_pack("{s:s, s:s, s:s, s:I, s:s, s:s, s:I, s:I, s:I, s:s, s:s, s:{s:b, s:f, s:f, "
-                   "s:f, s:f, s:I, s:I, s:f, s:f, s:f, s:f}}",
-                   "mode", mode_word(t), "plant", t->plant, "host", t->host, "pid",
-                   (json_int_t)t->pid, "version", t->version, "request_id", t->request_id,
-                   "samples_executed", (json_int_t)t->samples_executed, "late_samples",
-                   (json_int_t)t->late_samples, "underruns", (json_int_t)t->underruns,
-                   "fault", fault_word(t), "message", t->message, "params", "feedforward",
-                   (int)p->feedforward, "kp_Npm", p->kp_Npm, "ki_Nps_m", p->ki_Nps_m,
-                   "kd_Nspm", p->kd_Nspm, "tracking_limit_m", p->tracking_limit_m,
-                   "tracking_samples", (json_int_t)p->tracking_samples, "saturation_samples",
-                   (json_int_t)p->saturation_samples, "stroke_end_zone_m",
-                   p->stroke_end_zone_m, "rest_ramp_s", p->rest_ramp_s, "payload_mass_kg",
-                   p->payload_mass_kg, "payload_inertia_kgm2", p->payload_inertia_kgm2);
 }
 
 static void collect(void *p, const tsdc_server_info *i) {
@@ -153,14 +134,14 @@ static void show(const tsdc_server_info *i, int mode, const bench_live *live) {
   const trishake_RobotDescription *r = &i->robot;
   printf("  state=%s base_mm=%g platform_mm=%g link_mm=%g slider_kg=%g link_kg=%g "
          "platform_kg=%g\n",
-         mode >= 0 ? tsw_bench_mode_name((trishake_BenchMode)mode) + 6 : "?",
+         mode >= 0 ? tsdc_bench_mode_word((trishake_BenchMode)mode) : "?",
          1e3 * r->base_side_m, 1e3 * r->platform_side_m, 1e3 * r->link_length_m,
          r->slider_mass_kg, r->link_mass_kg, r->platform_mass_kg);
   if (live->n == 0) printf("  requests: none\n");
   for (int k = 0; k < live->n && k < LIVE_MAX; k++) {
     const tsdc_live_request *q = &live->r[k];
     printf("  request %s %s %s %llu/%llu", q->request_id,
-           q->mode == trishake_MODE_RUN ? "run" : "predict", tsw_state_name(q->state) + 4,
+           q->mode == trishake_MODE_RUN ? "run" : "predict", tsdc_state_word(q->state),
            (unsigned long long)q->samples_done, (unsigned long long)q->samples_total);
     if (q->queue_position) printf(" queue=%u", (unsigned)q->queue_position);
     printf(" client=%s\n", q->client_name);
@@ -168,38 +149,18 @@ static void show(const tsdc_server_info *i, int mode, const bench_live *live) {
   if (live->n > LIVE_MAX) printf("  ... and %d more requests\n", live->n - LIVE_MAX);
 }
 
-/* The same as show, as a JSON object (SI; null for no speed limit). */
+/* The same as show, as a JSON object (ddsjson.h: SI; null for no speed
+ * limit). */
 static json_t *show_json(const tsdc_server_info *i, int mode, const bench_live *live) {
-  const trishake_RobotDescription *r = &i->robot;
-  json_t *o = json_pack(
-      "{s:s, s:s, s:I, s:s, s:f, s:I, s:f, s:I, s:f, s:f, s:f, s:{s:f, s:f, s:o}}", "bench",
-      i->bench_id, "host", i->host, "pid", (json_int_t)i->pid, "version", i->version,
-      "started_s", i->started_s, "block_size", (json_int_t)i->block_size, "lead_time_s",
-      i->lead_time_s, "queue_max", (json_int_t)i->queue_max, "default_ramp_s", i->default_ramp_s,
-      "abort_ramp_s", i->abort_ramp_s, "max_rate_hz", i->max_rate_hz, "limits", "stroke_half_m",
-      i->limits.stroke_half_m, "force_peak_N", i->limits.force_peak_N, "speed_max_mps",
-      i->limits.speed_max_mps > 0 ? json_real(i->limits.speed_max_mps) : json_null());
+  json_t *o = tsdc_server_json(i);
   if (!o || mode == -2) return o;
   json_t *reqs = json_array();
-  for (int k = 0; reqs && k < live->n && k < LIVE_MAX; k++) {
-    const tsdc_live_request *q = &live->r[k];
-    json_array_append_new(
-        reqs, json_pack("{s:s, s:s, s:s, s:I, s:I, s:I, s:s}", "request_id", q->request_id,
-                        "mode", q->mode == trishake_MODE_RUN ? "run" : "predict", "state",
-                        tsw_state_name(q->state) + 4, "samples_done",
-                        (json_int_t)q->samples_done, "samples_total",
-                        (json_int_t)q->samples_total, "queue_position",
-                        (json_int_t)q->queue_position, "client", q->client_name));
-  }
+  for (int k = 0; reqs && k < live->n && k < LIVE_MAX; k++)
+    json_array_append_new(reqs, tsdc_live_request_json(&live->r[k]));
   json_object_set_new(o, "state",
-                      mode >= 0 ? json_string(tsw_bench_mode_name((trishake_BenchMode)mode) + 6)
+                      mode >= 0 ? json_string(tsdc_bench_mode_word((trishake_BenchMode)mode))
                                 : json_null());
-  json_object_set_new(
-      o, "robot",
-      json_pack("{s:f, s:f, s:f, s:f, s:f, s:f}", "base_side_m", r->base_side_m,
-                "platform_side_m", r->platform_side_m, "link_length_m", r->link_length_m,
-                "slider_mass_kg", r->slider_mass_kg, "link_mass_kg", r->link_mass_kg,
-                "platform_mass_kg", r->platform_mass_kg));
+  json_object_set_new(o, "robot", tsdc_robot_json(&i->robot));
   json_object_set_new(o, "requests", reqs ? reqs : json_null());
   return o;
 }
@@ -323,7 +284,7 @@ int tsc_cmd_status(int argc, char **argv) {
     if (as_json) {
       json_t *o = show_json(&listed[i], long_form ? modes[i] : -2, &live[i]);
       const tsdc_table_info *t = table_of(&tb, listed[i].bench_id);
-      if (o && t) json_object_set_new(o, "table", table_json(t));
+      if (o && t) json_object_set_new(o, "table", tsdc_table_json(t));
       json_array_append_new(all, o);
     } else {
       show(&listed[i], long_form ? modes[i] : -2, &live[i]);

@@ -26,7 +26,7 @@ echo "ok built $(basename "$DEB")"
 ROOT=$WORK/root
 dpkg-deb -x "$DEB" "$ROOT"
 dpkg-deb -e "$DEB" "$WORK/control"
-for f in usr/sbin/trishaked usr/bin/trishake usr/bin/trishake-fastdds usr/bin/trishake-table; do
+for f in usr/sbin/trishaked usr/bin/trishake usr/bin/trishake-fastdds usr/bin/trishake-table usr/bin/trishake-web; do
   [ -x "$ROOT/$f" ] || fail "/$f missing or not executable"
   ! ldd "$ROOT/$f" | grep -q 'not found' || fail "/$f: $(ldd "$ROOT/$f" | grep 'not found')"
 done
@@ -35,7 +35,9 @@ grep -q "openssl" "$WORK/control/control" || fail "the package does not depend o
 for f in etc/trishake/trishaked.json etc/trishake/bench-1.json \
     usr/share/trishake/robots/paper-3prr.json \
     usr/share/trishake/cyclonedds-loopback.xml usr/share/trishake/cyclonedds-multicast.xml \
-    usr/share/trishake/cyclonedds-unicast.xml "usr/lib/systemd/system/trishaked@.service"; do
+    usr/share/trishake/cyclonedds-unicast.xml "usr/lib/systemd/system/trishaked@.service" \
+    usr/share/trishake/web/index.html usr/share/trishake/web/app.js usr/share/trishake/web/style.css \
+    usr/share/trishake/web/uPlot.iife.min.js usr/share/trishake/web/uPlot.min.css; do
   [ -f "$ROOT/$f" ] || fail "/$f missing"
 done
 # The documentation the README links, linked as in the source tree.

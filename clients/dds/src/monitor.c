@@ -212,7 +212,7 @@ int tsdc_bench_modes(tsdc_session *s, double wait_s, int n, const char *const *b
   }
 }
 
-static bool is_final(trishake_RequestState st) {
+bool tsdc_state_final(trishake_RequestState st) {
   return st == trishake_REQ_REJECTED || st == trishake_REQ_DONE || st == trishake_REQ_ABORTED ||
          st == trishake_REQ_FAILED;
 }
@@ -270,7 +270,7 @@ tsdc_outcome tsdc_request_status(tsdc_session *s, const char *request_id, double
   double deadline = tsdc_now_s() + wait_s;
   do {
     each_new_status(s, note_request, &q);
-    if (q.found && is_final(out->state))
+    if (q.found && tsdc_state_final(out->state))
       return TSDC_OK;
     dds_sleepfor(DDS_MSECS(10));
   } while (tsdc_now_s() < deadline);
@@ -282,7 +282,7 @@ tsdc_outcome tsdc_request_status(tsdc_session *s, const char *request_id, double
 }
 
 /* Running (and accepted predictions) before queued; the queue in order. */
-static int live_order(const void *a, const void *b) {
+int tsdc_live_request_cmp(const void *a, const void *b) {
   const tsdc_live_request *x = a, *y = b;
   const uint32_t qx = x->queue_position, qy = y->queue_position;
   if ((qx == 0) != (qy == 0)) return qx == 0 ? -1 : 1;
@@ -315,8 +315,11 @@ static void note_live(void *ctx, const trishake_RequestStatus *st) {
   }
   seen_request *e = &set->v[k];
   e->seq = st->status_seq;
-  e->final = is_final(st->state);
-  tsdc_live_request *r = &e->r;
+  e->final = tsdc_state_final(st->state);
+  tsdc_live_request_from_status(st, &e->r);
+}
+
+void tsdc_live_request_from_status(const trishake_RequestStatus *st, tsdc_live_request *r) {
   snprintf(r->request_id, sizeof r->request_id, "%s", st->request_id);
   snprintf(r->client_name, sizeof r->client_name, "%s", st->client_name);
   r->mode = st->mode;
@@ -343,7 +346,7 @@ int tsdc_live_requests(tsdc_session *s, double settle_s, tsdc_live_request *out,
   tsdc_live_request *all = calloc((size_t)(live ? live : 1), sizeof *all);
   if (all) {
     for (int k = 0; k < live; k++) all[k] = set.v[k].r;
-    qsort(all, (size_t)live, sizeof *all, live_order);
+    qsort(all, (size_t)live, sizeof *all, tsdc_live_request_cmp);
     for (int k = 0; k < live && k < max; k++) out[k] = all[k];
   }
   free(all);

@@ -295,6 +295,13 @@ typedef struct tsdc_live_request {
  * ones. */
 int tsdc_live_requests(tsdc_session *s, double settle_s, tsdc_live_request *out, int max);
 
+/* Whether a request in state st has ended (REJECTED, DONE, ABORTED, FAILED). */
+bool tsdc_state_final(trishake_RequestState st);
+/* The live request a status describes; the order tsdc_live_requests lists
+ * them in (qsort's comparison of two tsdc_live_request). */
+void tsdc_live_request_from_status(const trishake_RequestStatus *st, tsdc_live_request *r);
+int tsdc_live_request_cmp(const void *a, const void *b);
+
 /* Aborts request_id (NULL or "": everything on the bench) and waits up to
  * timeout_s for the server's reply. */
 tsdc_outcome tsdc_abort(tsdc_session *s, const char *request_id, double timeout_s,

@@ -1,0 +1,18 @@
+# Helpers of the trishake-web tests, sourced after tests/dds/harness.sh.
+
+# start_web [trishake-web flags...]: the gateway on $DOMAIN, on a port the
+# kernel picks; its URL in $WEB_URL, pid in $WEB_PID, log in $WORK/web.log.
+start_web() {
+  spawn "$BIN/trishake-web" --domain "$DOMAIN" --listen 127.0.0.1:0 "$@" 2>"$WORK/web.log"
+  WEB_PID=$LAST
+  n=0
+  until grep -q '^trishake-web: serving http://' "$WORK/web.log" 2>/dev/null; do
+    n=$((n + 1)); [ $n -gt 200 ] && fail "trishake-web did not start: $(cat "$WORK/web.log")"
+    kill -0 "$WEB_PID" 2>/dev/null || fail "trishake-web exited: $(cat "$WORK/web.log")"
+    sleep 0.05
+  done
+  WEB_URL=$(sed -n 's|^trishake-web: serving \(http://[^ ]*/\) .*|\1|p' "$WORK/web.log" | head -n 1)
+}
+
+# vm_rss_kb PID: the resident memory of PID (kB).
+vm_rss_kb() { awk '/^VmRSS:/ {print $2}' "/proc/$1/status"; }
