@@ -47,7 +47,8 @@ const fail = (why) => { console.error("FAIL: " + why); process.exit(1); };
     const row = card.locator("table.history tr", { hasText: "web-run-1" });
     await row.locator("td.state-DONE").waitFor({ timeout: 5000 }).catch(() => fail("web-run-1 not DONE in the history"));
     const text = await row.innerText();
-    if (!/rms [0-9.]+\/[0-9.]+\/[0-9.]+ µm/.test(text)) fail(`no tracking summary in: ${text}`);
+    // the fake table's errors: 1, 2 and 3 um on every sample
+    if (!/rms 1\.0\/2\.0\/3\.0 µm/.test(text)) fail(`no tracking summary (rms 1.0/2.0/3.0 um) in: ${text}`);
     console.log("ok the history: " + text.replace(/\s+/g, " "));
     await page.screenshot({ path: shot, fullPage: true });
 

@@ -183,14 +183,20 @@ function refresh() {
   }
 }
 
-function draw() {
+// Plots redrawn at most DRAW_HZ times a second: smooth to the eye, and a
+// page left open all day costs its machine little.
+const DRAW_HZ = 20;
+let drawnAt = 0;
+function draw(now) {
+  requestAnimationFrame(draw);
+  if (now - drawnAt < 1000 / DRAW_HZ - 2) return;
+  drawnAt = now;
   frames++;
   for (const b of benches.values()) {
     if (!b.dirty) continue;
     b.dirty = false;
     for (const p of Object.values(b.plots)) p.u.setData(p.data);
   }
-  requestAnimationFrame(draw);
 }
 
 function follow() {

@@ -171,6 +171,19 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
   return send_error(c, MHD_HTTP_NOT_FOUND, "no such page");
 }
 
+/* The library's unescaping, but a path or value with an escaped NUL ("%00")
+ * becomes empty: cut at the NUL, "/index.html%00.js" would be the page. */
+static size_t unescape(void *cls, struct MHD_Connection *c, char *s) {
+  (void)cls;
+  (void)c;
+  const size_t n = MHD_http_unescape(s);
+  if (strlen(s) != n) {
+    s[0] = '\0';
+    return 0;
+  }
+  return n;
+}
+
 /* The library's own messages (a refused connection, a malformed request). */
 static void log_mhd(void *cls, const char *fmt, va_list ap) {
   (void)cls;
@@ -209,11 +222,12 @@ tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets
                    MHD_USE_POLL | MHD_USE_ERROR_LOG;
   if (ai->ai_family == AF_INET6) flags |= MHD_USE_IPv6;
   h->d = MHD_start_daemon(
-      flags, 0, NULL, NULL, answer, h, MHD_OPTION_SOCK_ADDR, ai->ai_addr,
+      flags, 0, NULL, NULL, answer, h, MHD_OPTION_EXTERNAL_LOGGER, log_mhd, NULL,
+      MHD_OPTION_UNESCAPE_CALLBACK, unescape, NULL, MHD_OPTION_SOCK_ADDR, ai->ai_addr,
       MHD_OPTION_CONNECTION_LIMIT, (unsigned)TSWEB_CONNECTIONS_MAX,
       MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)TSWEB_IDLE_S, MHD_OPTION_CONNECTION_MEMORY_LIMIT,
       (size_t)TSWEB_CONN_MEMORY, MHD_OPTION_THREAD_STACK_SIZE, (size_t)256 * 1024,
-      MHD_OPTION_EXTERNAL_LOGGER, log_mhd, NULL, MHD_OPTION_END);
+      MHD_OPTION_END);
   freeaddrinfo(ai);
   if (!h->d) {
     snprintf(err, err_size, "cannot listen on %s:%u (%s)", host, (unsigned)port,

@@ -303,7 +303,10 @@ void tsweb_lab_status(tsweb_lab *lab, const trishake_RequestStatus *st, int64_t 
   for (unsigned k = 0; b && k < b->n_req && !q; k++)
     if (strcmp(nth(b, lab->history, k)->r.request_id, st->request_id) == 0)
       q = nth(b, lab->history, k);
-  if (q && st->status_seq <= q->status_seq) q = b = NULL; /* old news */
+  if (q && st->status_seq <= q->status_seq) { /* old news */
+    q = NULL;
+    b = NULL;
+  }
   if (b && !q) {
     b->head = (b->head + 1) % lab->history;
     if (b->n_req < lab->history) b->n_req++;
