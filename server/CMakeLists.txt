@@ -96,4 +96,5 @@ endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/trishake)
 install(FILES README.md DESTINATION share/doc/trishake/server)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/model.md ${PROJECT_SOURCE_DIR}/docs/replay-elcentro-rho.png
+  ${PROJECT_SOURCE_DIR}/docs/web-monitor.png
         DESTINATION share/doc/trishake/docs)
