@@ -8,8 +8,9 @@
 #   - the run's CSV equal, byte for byte, to `trishake predict` of it;
 #   - every monitor saw every request finish (the statuses are reliable: as
 #     many REQ_DONE as requests made) and a strictly increasing state stream;
-#   - the daemon's RSS flat: after a warm-up (first third) it grows by less
-#     than RSS_SLACK_KB (default 8192) to the end (soaks of 60 s or more);
+#   - the daemon's RSS bounded: after a warm-up (first third) it grows by
+#     less than RSS_SLACK_KB (default 8192) plus Cyclone's leak per request
+#     made meanwhile (CYCLONE_LEAK_B, below) to the end (soaks of 60 s or more);
 #   - the daemon stops cleanly on SIGTERM (exit 0; under ASan its leak check
 #     runs at that exit and would fail it).
 # Prints the latency figures of every client, the RSS series and the totals.
@@ -17,6 +18,15 @@
 # TRISHAKE_STRESS_SOAK_S: a shorter soak for `tools/dev stress`.
 SOAK_S=${TRISHAKE_STRESS_SOAK_S:-${TRISHAKE_SOAK_S:-180}}
 SLACK_KB=${RSS_SLACK_KB:-8192}
+# Debian 12's libddsc (Cyclone 0.10.2) never drops the reference a writer's
+# history index takes on each new instance's key (dds_whc.c, fixed upstream
+# in 5cbf5c0, Cyclone 11.0), so every request id the daemon writes on a
+# reliable writer (its status; a prediction's command and force blocks)
+# stays in memory until the daemon exits: measured 450-600 B a request
+# (README.md, "Known limits"). The allowance is that, with some margin; a
+# leak of the daemon's own of a few hundred bytes a request or more, or any
+# growth with time, still fails.
+CYCLONE_LEAK_B=${CYCLONE_LEAK_B:-768}
 # Under AddressSanitizer freed memory waits in a quarantine of up to 256 MB
 # before reuse, so the daemon's RSS climbed for the whole sanitized soak
 # (seen: 308 MB after the warm-up, 351 MB at the peak) whatever it leaked.
@@ -26,7 +36,11 @@ ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=16"
 export ASAN_OPTIONS
 N_PREDICT=8
 N_MONITOR=32
-start_daemon 140
+# The status writer is renewed every 256 statuses, not the default 4096: the
+# history a writer holds until its renewal (server/README.md) is bounded,
+# but at 4096 it reached its high-water mark of ~20 MB within the warm-up
+# or after it, as the machine's speed had it, which hid or faked growth.
+start_daemon 140 --status-renew 256
 
 RUN_S=$((SOAK_S - 5))
 ts predict --profile paper-1 --rate 1000 --duration "$RUN_S" --ramp 0.5 \
@@ -45,7 +59,8 @@ sleep 3
 (
   i=0
   while [ $i -le $((SOAK_S / 5 + 10)) ] && kill -0 "$DPID" 2>/dev/null; do
-    echo "$((i * 5)) $(awk '/^VmRSS/ { print $2 }' "/proc/$DPID/status" 2>/dev/null)"
+    echo "$((i * 5)) $(awk '/^VmRSS/ { print $2 }' "/proc/$DPID/status" 2>/dev/null)" \
+      "$(grep -c ' REQ_DONE' "$WORK/daemon.log")"
     i=$((i + 1)); sleep 5
   done
 ) >"$WORK/rss.log" &
@@ -92,7 +107,7 @@ while [ $m -le $N_MONITOR ]; do
 done
 echo "ok $N_MONITOR monitors: each saw all $want requests finish"
 
-echo "daemon RSS (s kB):" $(tr '\n' ';' <"$WORK/rss.log")
+echo "daemon RSS (s kB requests-done):" $(tr '\n' ';' <"$WORK/rss.log")
 # The check assumes the warm-up (ASan's quarantine, Cyclone's and the
 # daemon's pools filling) is over within the first third of the soak, 20 s
 # at least: under ASan with a busy loop per core it was not at 10 s of a
@@ -101,16 +116,19 @@ echo "daemon RSS (s kB):" $(tr '\n' ';' <"$WORK/rss.log")
 if [ "$SOAK_S" -lt 60 ]; then
   echo "note: RSS not judged: a $SOAK_S s soak is too short to tell the warm-up from growth (60 s at least)"
 else
-awk -v slack="$SLACK_KB" -v soak="$SOAK_S" '
+awk -v slack="$SLACK_KB" -v soak="$SOAK_S" -v leak="$CYCLONE_LEAK_B" '
   BEGIN { n = 0 }
-  NF == 2 { t[n] = $1; r[n] = $2; n++ }
+  NF == 3 { t[n] = $1; r[n] = $2; q[n] = $3; n++ }
   END {
     if (n < 4) { print "too few RSS samples"; exit 1 }
     for (i = 0; i < n && t[i] < soak / 3; i++) ;
-    warm = r[i]; last = r[n - 1]
+    warm = r[i]; last = r[n - 1]; reqs = q[n - 1] - q[i]
+    allowed = slack + reqs * leak / 1024
     printf "daemon_rss_kb_start: %d\ndaemon_rss_kb_after_warmup: %d (t = %d s)\ndaemon_rss_kb_end: %d\n", r[0], warm, t[i], last
-    exit (last - warm > slack)
-  }' "$WORK/rss.log" || fail "the daemon's RSS grew by more than $SLACK_KB kB after the warm-up"
+    per = reqs > 0 ? 1024 * (last - warm) / reqs : 0
+    printf "daemon_rss_growth_b_per_request: %.0f (%d requests after the warm-up; allowed %d kB: %d + %d B a request)\n", per, reqs, allowed, slack, leak
+    exit (last - warm > allowed)
+  }' "$WORK/rss.log" || fail "the daemon's RSS grew by more than the slack and Cyclone's leak after the warm-up"
 fi
 
 kill -TERM "$DPID"
