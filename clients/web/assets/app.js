@@ -6,6 +6,8 @@ const WINDOW_S = 10;          // the plots' rolling window
 const COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c"];
 const benches = new Map();    // id -> {el, plots, data, info, lastState, lastStateAt}
 let gatewaySilent = new Set();
+let tablesSilent = new Set();
+let abortEnabled = false;     // /api/config: the gateway was started with --allow-abort
 let lastTickAt = 0;
 let frames = 0;
 
@@ -55,7 +57,8 @@ function newCard(id) {
       { label: "θ (mrad)", stroke: COLORS[2], width: 1.5 }], "mm, mrad"),
     err: makePlot($(el, ".err"), "tracking error (ρ − ρ measured)", axisSeries("e", "µm", 3, false), "µm"),
   };
-  const b = { id, el, plots, info: null, lastState: null, lastStateAt: 0, dirty: false, history: new Map() };
+  const b = { id, el, plots, info: null, lastState: null, lastStateAt: 0, dirty: false, history: new Map(),
+              aborts: new Map() };
   benches.set(id, b);
   return b;
 }
@@ -82,12 +85,53 @@ function showBench(o) {
   modeBadge($(b.el, ".mode"), o.state);
   const q = (o.requests || []).filter((x) => x.queue_position > 0);
   $(b.el, ".queue").textContent = q.length ? `queue: ${q.map((x) => x.request_id).join(", ")}` : "queue: empty";
+  showAborts(b, o.requests || []);
   const t = o.table;
   $(b.el, ".table").textContent = t
     ? `table: ${t.mode} · ${t.plant} on ${t.host} · executed ${t.samples_executed} · late ${t.late_samples} · ` +
       `underruns ${t.underruns}` + (t.fault !== "NONE" ? ` · fault ${t.fault}: ${t.message}` : "")
     : "table: none";
   if (o.live) showLive(b, o.live, false);
+}
+
+// The abort buttons of a card: one per live request (running or queued),
+// kept across the bench events (several a second) so that a click, and a
+// button disabled while its abort is under way, are not lost.
+function showAborts(b, live) {
+  const box = $(b.el, ".aborts");
+  const want = abortEnabled ? live : []; // every request not final yet
+  const ids = new Set(want.map((x) => x.request_id));
+  for (const [id, btn] of b.aborts) if (!ids.has(id) && !btn.disabled) { btn.remove(); b.aborts.delete(id); }
+  for (const x of want) {
+    if (b.aborts.has(x.request_id)) continue;
+    const btn = document.createElement("button");
+    btn.className = "abort";
+    btn.dataset.request = x.request_id;
+    btn.textContent = x.queue_position > 0 ? `Abort queued ${x.request_id}` : `Abort ${x.request_id}`;
+    btn.addEventListener("click", () => abortRequest(b, x.request_id, btn));
+    b.aborts.set(x.request_id, btn);
+    box.appendChild(btn);
+  }
+}
+
+async function abortRequest(b, id, btn) {
+  if (!window.confirm(`Abort ${id} on ${b.id}? A running motion ramps down to rest.`)) return;
+  const out = $(b.el, ".abort-outcome");
+  btn.disabled = true;
+  out.className = "abort-outcome";
+  out.textContent = `aborting ${id}…`;
+  try {
+    const r = await fetch("/api/abort", { method: "POST", headers: { "Content-Type": "application/json" },
+                                          body: JSON.stringify({ bench: b.id, request_id: id }) });
+    const a = await r.json();
+    out.textContent = r.ok ? `abort sent: ${id} ${a.state}` : `abort of ${id} failed (${r.status}): ${a.error}`;
+    if (!r.ok) out.className = "abort-outcome bad";
+  } catch (e) {
+    out.textContent = `abort of ${id} failed: ${e}`;
+    out.className = "abort-outcome bad";
+  }
+  btn.remove();
+  b.aborts.delete(id);
 }
 
 function showLive(b, s, fromStream) {
@@ -177,6 +221,7 @@ function refresh() {
     const after = Math.max(rate > 0 ? 3 / rate : 1, 1) * 1000;
     const silent = gatewaySilent.has(b.id) || !b.lastStateAt || now - b.lastStateAt > after;
     $(b.el, ".silent").hidden = !silent;
+    $(b.el, ".table-silent").hidden = !tablesSilent.has(b.id);
     b.el.classList.toggle("is-silent", silent);
     $(b.el, ".age").textContent = b.lastStateAt
       ? `state ${((now - b.lastStateAt) / 1000).toFixed(1)} s ago` : "no state yet";
@@ -204,7 +249,12 @@ function follow() {
   es.addEventListener("bench", (e) => showBench(JSON.parse(e.data)));
   es.addEventListener("state", (e) => onState(JSON.parse(e.data)));
   es.addEventListener("request", (e) => { const q = JSON.parse(e.data); showRequest(bench(q.bench), q); });
-  es.addEventListener("tick", (e) => { lastTickAt = performance.now(); gatewaySilent = new Set(JSON.parse(e.data).silent); });
+  es.addEventListener("tick", (e) => {
+    const t = JSON.parse(e.data);
+    lastTickAt = performance.now();
+    gatewaySilent = new Set(t.silent);
+    tablesSilent = new Set(t.table_silent);
+  });
   es.addEventListener("resync", () => loadAll());
 }
 
@@ -216,6 +266,8 @@ window.trishake = {
 };
 
 follow();
-loadAll().catch((e) => console.warn("trishake-web: loading the benches:", e));
+fetch("/api/config").then((r) => r.json()).then((c) => { abortEnabled = c.abort_enabled === true; })
+  .catch((e) => console.warn("trishake-web: /api/config:", e))
+  .finally(() => loadAll().catch((e) => console.warn("trishake-web: loading the benches:", e)));
 setInterval(refresh, 250);
 requestAnimationFrame(draw);

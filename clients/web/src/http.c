@@ -3,6 +3,8 @@
  * half-open client holds only its own. */
 #include "http.h"
 
+#include "api_abort.h"
+
 #include <arpa/inet.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -20,6 +22,7 @@
 struct tsweb_http {
   struct MHD_Daemon *d;
   tsweb_lab *lab;
+  tsweb_aborter *aborter; /* NULL: read-only */
   int assets_fd; /* the assets directory, opened once */
   uint16_t port;
 };
@@ -138,23 +141,47 @@ static enum MHD_Result send_stream(tsweb_http *h, struct MHD_Connection *c) {
   return rc;
 }
 
+/* /api/config: what the page may offer. */
+static enum MHD_Result send_config(tsweb_http *h, struct MHD_Connection *c) {
+  json_t *o = json_pack("{s:b}", "abort_enabled", h->aborter != NULL);
+  char *text = o ? json_dumps(o, 0) : NULL;
+  json_decref(o);
+  return send_text(c, MHD_HTTP_OK, "application/json", text);
+}
+
+static bool is_abort(const char *method, const char *url) {
+  return strcmp(method, MHD_HTTP_METHOD_POST) == 0 && strcmp(url, "/api/abort") == 0;
+}
+
 static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *url,
                               const char *method, const char *version, const char *upload,
                               size_t *upload_size, void **req_cls) {
   (void)version;
-  (void)upload;
   tsweb_http *h = cls;
-  /* The first call is for the headers alone: a body, if any, follows. */
+  /* The first call is for the headers alone: a body, if any, follows. An
+   * abort's body is kept (bounded), any other read and ignored. */
   if (*req_cls == NULL) {
-    *req_cls = h;
+    tsweb_post *p = h->aborter && is_abort(method, url) ? calloc(1, sizeof *p) : NULL;
+    if (h->aborter && is_abort(method, url) && !p) return MHD_NO;
+    *req_cls = p ? (void *)p : (void *)h;
     return MHD_YES;
   }
   if (*upload_size) {
-    *upload_size = 0; /* a body is read and ignored: the answer says why */
+    if (*req_cls != h) tsweb_post_append(*req_cls, upload, *upload_size);
+    *upload_size = 0; /* otherwise: the answer says why it was ignored */
     return MHD_YES;
   }
+  if (*req_cls != h) {
+    unsigned code = MHD_HTTP_INTERNAL_SERVER_ERROR;
+    char *text = tsweb_api_abort(h->lab, h->aborter, c, *req_cls, &code);
+    return send_text(c, code, "application/json", text);
+  }
+  if (is_abort(method, url))
+    return send_error(c, MHD_HTTP_FORBIDDEN,
+                      "this gateway was started read-only: --allow-abort enables aborting");
   if (strcmp(method, MHD_HTTP_METHOD_GET) != 0 && strcmp(method, MHD_HTTP_METHOD_HEAD) != 0)
-    return send_error(c, MHD_HTTP_METHOD_NOT_ALLOWED, "only GET and HEAD: this gateway is read-only");
+    return send_error(c, MHD_HTTP_METHOD_NOT_ALLOWED,
+                      "only GET and HEAD (and POST /api/abort)");
   for (size_t i = 0; i < sizeof assets / sizeof assets[0]; i++)
     if (strcmp(url, assets[i].path) == 0) return send_asset(h, c, &assets[i]);
   if (strcmp(url, "/api/benches") == 0)
@@ -168,7 +195,19 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
     return send_text(c, MHD_HTTP_OK, "application/json", text);
   }
   if (strcmp(url, "/api/stream") == 0) return send_stream(h, c);
+  if (strcmp(url, "/api/config") == 0) return send_config(h, c);
+  if (strcmp(url, "/api/abort") == 0)
+    return send_error(c, MHD_HTTP_METHOD_NOT_ALLOWED, "POST /api/abort with a JSON body");
   return send_error(c, MHD_HTTP_NOT_FOUND, "no such page");
+}
+
+/* A connection's request has ended: an abort's body goes with it. */
+static void completed(void *cls, struct MHD_Connection *c, void **req_cls,
+                      enum MHD_RequestTerminationCode why) {
+  (void)c;
+  (void)why;
+  if (*req_cls && *req_cls != cls) free(*req_cls);
+  *req_cls = NULL;
 }
 
 /* The library's unescaping, but a path or value with an escaped NUL ("%00")
@@ -192,7 +231,8 @@ static void log_mhd(void *cls, const char *fmt, va_list ap) {
 }
 
 tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets_dir,
-                             tsweb_lab *lab, char *err, size_t err_size) {
+                             tsweb_lab *lab, tsweb_aborter *aborter, char *err,
+                             size_t err_size) {
   struct addrinfo hints = {.ai_family = AF_UNSPEC, .ai_socktype = SOCK_STREAM,
                            .ai_flags = AI_NUMERICHOST | AI_NUMERICSERV};
   struct addrinfo *ai = NULL;
@@ -211,6 +251,7 @@ tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets
     return NULL;
   }
   h->lab = lab;
+  h->aborter = aborter;
   h->assets_fd = open(assets_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (h->assets_fd < 0) {
     snprintf(err, err_size, "the page's files: %s: %s", assets_dir, strerror(errno));
@@ -223,6 +264,7 @@ tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets
   if (ai->ai_family == AF_INET6) flags |= MHD_USE_IPv6;
   h->d = MHD_start_daemon(
       flags, 0, NULL, NULL, answer, h, MHD_OPTION_EXTERNAL_LOGGER, log_mhd, NULL,
+      MHD_OPTION_NOTIFY_COMPLETED, completed, h,
       MHD_OPTION_UNESCAPE_CALLBACK, unescape, NULL, MHD_OPTION_SOCK_ADDR, ai->ai_addr,
       MHD_OPTION_CONNECTION_LIMIT, (unsigned)TSWEB_CONNECTIONS_MAX,
       MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)TSWEB_IDLE_S, MHD_OPTION_CONNECTION_MEMORY_LIMIT,

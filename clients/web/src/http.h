@@ -1,7 +1,8 @@
 /*
  * trishake-web's HTTP side (prefix tsweb_http), on libmicrohttpd: the page
  * and its assets, the JSON endpoints and the event stream, all read from
- * the lab. Read-only: nothing here writes to the domain.
+ * the lab. Read-only but for POST /api/abort, which an aborter (given
+ * with --allow-abort) does on its own thread.
  */
 #ifndef TRISHAKE_WEB_HTTP_H
 #define TRISHAKE_WEB_HTTP_H
@@ -9,19 +10,22 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "abort.h"
 #include "lab.h"
 
 typedef struct tsweb_http tsweb_http;
 
 /* Serves on host:port (port 0: one the kernel picks) the files of
  * assets_dir (index.html, app.js, style.css, uPlot.iife.min.js,
- * uPlot.min.css) and the lab. NULL with err on failure. */
+ * uPlot.min.css), the lab, /api/config and POST /api/abort (403 when
+ * aborter is NULL: read-only). NULL with err on failure. */
 tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets_dir,
-                             tsweb_lab *lab, char *err, size_t err_size);
+                             tsweb_lab *lab, tsweb_aborter *aborter, char *err,
+                             size_t err_size);
 /* The port it listens on. */
 uint16_t tsweb_http_port(const tsweb_http *h);
 /* Stops it: its connections are closed and their threads joined (close
- * the lab first, so that the streams end). */
+ * the lab first, so that the streams end; stop the aborter after). */
 void tsweb_http_stop(tsweb_http *h);
 
 /* Limits: connections at once, idle seconds before one is closed, memory

@@ -41,6 +41,7 @@ typedef struct bench {
   int64_t state_wall_ns;
   double state_at_s, streamed_at_s; /* our clock: arrival, last sent to the stream */
   tsdc_table_info table;
+  double table_at_s; /* our clock: the table's newest TableState */
   request *req; /* a ring of `history`, req[head] the newest */
   unsigned n_req, head;
 } bench;
@@ -182,9 +183,19 @@ static json_t *request_json(const request *q) {
   return o;
 }
 
+/* A stream heard last at at_s (seen: ever) that publishes at rate_hz is
+ * silent after tsc_server_silence_s: the server's and the table's rule. */
+static bool quiet(bool seen, double at_s, double rate_hz, double now_s) {
+  return !seen || now_s - at_s > tsc_server_silence_s(rate_hz);
+}
+
 static bool silent(const bench *b, double now_s) {
-  const double after = tsc_server_silence_s(b->have_info ? b->info.monitor_rate_hz : 0);
-  return !b->have_state || now_s - b->state_at_s > after;
+  return quiet(b->have_state, b->state_at_s, b->have_info ? b->info.monitor_rate_hz : 0, now_s);
+}
+
+/* A table never seen is none, not a silent one. */
+static bool table_silent(const bench *b, double now_s) {
+  return b->have_table && quiet(true, b->table_at_s, TSWEB_TABLE_STATE_HZ, now_s);
 }
 
 /* Requests of b newest first: k = 0 .. n_req - 1. */
@@ -212,6 +223,7 @@ static json_t *bench_json(const tsweb_lab *lab, const bench *b, double now_s) {
   if (b->have_table) json_object_set_new(o, "table", tsdc_table_json(&b->table));
   json_object_set_new(o, "monitor_rate_hz", json_real(b->info.monitor_rate_hz));
   json_object_set_new(o, "server_silent", json_boolean(silent(b, now_s)));
+  json_object_set_new(o, "table_silent", json_boolean(table_silent(b, now_s)));
   json_object_set_new(o, "state_age_s",
                       b->have_state ? json_real(now_s - b->state_at_s) : json_null());
   json_object_set_new(o, "live", b->have_state ? live_json(&b->state) : json_null());
@@ -247,6 +259,7 @@ void tsweb_lab_table(tsweb_lab *lab, const tsdc_table_info *t, int64_t wall_ns) 
   if (b) {
     b->table = *t;
     b->have_table = true;
+    b->table_at_s = tsweb_now_s();
     char *ev = b->have_info ? bench_event(lab, b) : NULL;
     if (ev) old = push_event(lab, ev);
   }
@@ -372,20 +385,44 @@ char *tsweb_lab_requests_json(tsweb_lab *lab, const char *id, bool *known) {
 }
 
 char *tsweb_lab_tick(tsweb_lab *lab) {
-  json_t *ids = json_array();
+  json_t *ids = json_array(), *tables = json_array();
   const double now = tsweb_now_s();
   pthread_mutex_lock(&lab->lock);
-  for (int i = 0; ids && i < lab->n_benches; i++)
-    if (lab->b[i]->have_info && silent(lab->b[i], now))
-      json_array_append_new(ids, json_string(lab->b[i]->id));
+  for (int i = 0; ids && tables && i < lab->n_benches; i++) {
+    const bench *b = lab->b[i];
+    if (!b->have_info) continue;
+    if (silent(b, now)) json_array_append_new(ids, json_string(b->id));
+    if (table_silent(b, now)) json_array_append_new(tables, json_string(b->id));
+  }
   const unsigned long long dropped = lab->benches_dropped;
   pthread_mutex_unlock(&lab->lock);
   struct timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);
-  return sse("tick", json_pack("{s:f, s:o, s:I}", "wall_ms",
+  return sse("tick", json_pack("{s:f, s:o, s:o, s:I}", "wall_ms",
                                1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec, "silent",
-                               ids ? ids : json_array(), "benches_dropped",
+                               ids ? ids : json_array(), "table_silent",
+                               tables ? tables : json_array(), "benches_dropped",
                                (json_int_t)dropped));
+}
+
+int tsweb_lab_request_state(tsweb_lab *lab, const char *id, const char *request_id,
+                            trishake_RequestState *state, double *stop_s) {
+  int rc = -1;
+  pthread_mutex_lock(&lab->lock);
+  for (int i = 0; i < lab->n_benches && rc < 0; i++) {
+    const bench *b = lab->b[i];
+    if (strcmp(b->id, id) != 0 || !b->have_info) continue;
+    rc = 0;
+    *stop_s = b->info.lead_time_s + b->info.abort_ramp_s;
+    for (unsigned k = 0; k < b->n_req && rc == 0; k++) {
+      const request *q = nth(b, lab->history, k);
+      if (strcmp(q->r.request_id, request_id) != 0) continue;
+      *state = q->r.state;
+      rc = 1;
+    }
+  }
+  pthread_mutex_unlock(&lab->lock);
+  return rc;
 }
 
 int tsweb_lab_next_event(tsweb_lab *lab, uint64_t *next, double wait_s, char **text) {

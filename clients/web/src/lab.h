@@ -23,6 +23,10 @@ enum { TSWEB_EVENTS_MAX = 4096 };
 /* A bench's states reach the stream at most this often (the page's rate). */
 #define TSWEB_STATE_HZ_MAX 50.0
 
+/* A table publishes its TableState every 0.1 s (and at each change): it is
+ * silent when none came for tsc_server_silence_s of this rate. */
+#define TSWEB_TABLE_STATE_HZ 10.0
+
 /* A lab keeping `history` requests per bench (>= 1). NULL: no memory. */
 tsweb_lab *tsweb_lab_new(unsigned history);
 /* After every stream has ended (tsweb_lab_close, then the HTTP server stopped). */
@@ -36,7 +40,8 @@ void tsweb_lab_table(tsweb_lab *lab, const tsdc_table_info *t, int64_t wall_ns);
 
 /* JSON texts (malloc'd, the caller frees; NULL: no memory).
  * benches: every bench with a server (status --json --long's fields, and
- * "table", "live", "server_silent", "state_age_s", "history_size").
+ * "table", "live", "server_silent", "table_silent" (a table seen, none of
+ * its states since its silence time), "state_age_s", "history_size").
  * requests: the requests of `bench` seen, newest first; *known false (and
  * NULL) when no such bench. */
 char *tsweb_lab_benches_json(tsweb_lab *lab);
@@ -47,7 +52,14 @@ char *tsweb_lab_requests_json(tsweb_lab *lab, const char *bench, bool *known);
  * event, malloc'd), 0 on timeout, -1 once the lab is closed. A reader left
  * behind by the ring gets a "resync" event and goes on from the oldest. */
 int tsweb_lab_next_event(tsweb_lab *lab, uint64_t *next, double wait_s, char **text);
-/* A "tick" event: the gateway's time and the benches whose server is silent. */
+/* The newest state of request_id on bench `id` as the lab saw it, and the
+ * time its server takes to end a run after an abort (its lead time and abort
+ * ramp, s). Returns 1 (both set), 0 (a bench of that id with a server, but
+ * no such request seen: *stop_s set) or -1 (no such bench). */
+int tsweb_lab_request_state(tsweb_lab *lab, const char *id, const char *request_id,
+                            trishake_RequestState *state, double *stop_s);
+/* A "tick" event: the gateway's time, the benches whose server is silent
+ * ("silent") and those whose table is ("table_silent"). */
 char *tsweb_lab_tick(tsweb_lab *lab);
 /* Ends every stream (their waits return -1). */
 void tsweb_lab_close(tsweb_lab *lab);

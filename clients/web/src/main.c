@@ -1,7 +1,8 @@
 /* trishake-web: every bench of the lab in a browser. One more read-only
  * participant on the domain (a hundred pages cost the daemons nothing),
  * following every bench's ServerInfo, BenchState, statuses and table, and
- * serving a page, its JSON and a live event stream over HTTP. */
+ * serving a page, its JSON and a live event stream over HTTP; with
+ * --allow-abort, an abort thread (abort.h) writes the page's aborts. */
 #define _GNU_SOURCE /* readlink, sigaction */
 #include <errno.h>
 #include <getopt.h>
@@ -12,6 +13,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "abort.h"
 #include "http.h"
 #include "lab.h"
 #include "trishake/ddsclient.h"
@@ -22,21 +24,28 @@
 
 static const char help[] =
     "usage: trishake-web [--domain N] [--listen ADDR:PORT] [--history N] [--secure DIR]\n"
-    "                    [--assets DIR]\n"
+    "                    [--assets DIR] [--allow-abort]\n"
     "\n"
     "Follows every trishake bench on the DDS domain, read-only (it never writes to\n"
-    "the domain), and serves a page for the lab: a card per bench with its robot and\n"
+    "the domain unless --allow-abort), and serves a page for the lab: a card per bench with its robot and\n"
     "limits, its mode, the running request and its progress, the queue and the\n"
     "table's state; live plots of rho commanded and measured against the stroke,\n"
     "tau against the peak force, the pose and the tracking error; the request\n"
     "history with states, reasons and summaries; a mark on a bench whose server\n"
-    "has gone silent. Open http://ADDR:PORT/ in a browser.\n"
+    "or table has gone silent. Open http://ADDR:PORT/ in a browser.\n"
     "\n"
     "  GET /api/benches         every bench (JSON: what trishake status --json --long\n"
     "                           says of it, its table, its latest state, SI units)\n"
     "  GET /api/requests?bench=ID  the requests of bench ID seen, newest first\n"
     "  GET /api/stream          Server-Sent Events: bench, state (at most 50 Hz a\n"
     "                           bench), request, tick (every 0.5 s), resync\n"
+    "  GET /api/config          {\"abort_enabled\": true or false}\n"
+    "  POST /api/abort          {\"bench\": ID, \"request_id\": ID} with Content-Type\n"
+    "                           application/json (and an Origin, if any, of this\n"
+    "                           gateway): 200 aborted, 409 refused (not live), 504\n"
+    "                           no answer in time, 403 read-only or another site,\n"
+    "                           404 unknown bench or request, 400 bad JSON, 413\n"
+    "                           over 4096 bytes\n"
     "\n"
     "  --domain N        DDS domain (default 0)\n"
     "  --listen ADDR:PORT  where to serve (default 127.0.0.1:8080; [V6]:PORT for\n"
@@ -46,12 +55,18 @@ static const char help[] =
     "  --secure DIR      join with the DDS Security identity in DIR (README.md,\n"
     "                    \"Security\")\n"
     "  --assets DIR      the page's files (default: share/trishake/web beside bin/)\n"
+    "  --allow-abort     the page gets an abort button (with a confirmation) on\n"
+    "                    running and queued requests: anyone who reaches the page\n"
+    "                    may abort. With --secure the identity must be allowed to\n"
+    "                    publish trishake_Control in each bench's partition (an\n"
+    "                    operator's): checked at start on the benches seen then\n"
+    "                    (exit 1 if refused), on the others at their first abort\n"
     "  -h, --help        this help\n"
     "  --version         the version\n"
     "\n"
     "It prints \"trishake-web: serving http://ADDR:PORT/\" once it listens, and runs until\n"
     "SIGINT or SIGTERM. Exit status: 0 stopped by a signal, 1 a failure (DDS, the\n"
-    "address), 2 bad usage.\n";
+    "address, --allow-abort refused by the permissions), 2 bad usage.\n";
 
 static volatile sig_atomic_t stop_flag = 0;
 static void on_signal(int sig) {
@@ -123,14 +138,69 @@ static void on_table(void *ctx, const trishake_TableState *t, int64_t wall_ns) {
   tsweb_lab_table(ctx, &info, wall_ns);
 }
 
+/* The benches seen at start, for their control sessions to be tried. The
+ * lab gets their ServerInfo here: the listing has read it, the monitor
+ * delivers only what was not read yet. */
+typedef struct seen {
+  tsweb_lab *lab;
+  char ids[TSWEB_BENCHES_MAX][TSDC_ID_MAX];
+  int n;
+} seen;
+static void on_server(void *ctx, const tsdc_server_info *info) {
+  seen *b = ctx;
+  tsweb_lab_info(b->lab, info, 0);
+  if (b->n < TSWEB_BENCHES_MAX) snprintf(b->ids[b->n++], TSDC_ID_MAX, "%s", info->bench_id);
+}
+
+/* The abort thread. Under --secure, the identity's right to abort is tried
+ * at once on each bench already on the domain (the permissions are per
+ * bench partition): a gateway that would refuse every click says so now. */
+static tsweb_aborter *start_aborter(tsdc_session *s, tsweb_lab *lab, uint32_t domain,
+                                    const char *secure, char *err, size_t err_size) {
+  tsweb_aborter *ab = tsweb_aborter_start(domain, secure, err, err_size);
+  if (!ab || !secure) return ab;
+  seen *b = calloc(1, sizeof *b);
+  if (!b) {
+    snprintf(err, err_size, "out of memory");
+    tsweb_aborter_stop(ab);
+    return NULL;
+  }
+  b->lab = lab;
+  (void)tsdc_list_servers(s, 2.0, 0.5, on_server, b);
+  if (b->n == 0)
+    fprintf(stderr, "trishake-web: --allow-abort: no bench seen yet: the permission to abort is "
+                    "tried at each bench's first abort\n");
+  for (int i = 0; i < b->n; i++) {
+    tsweb_abort_answer ans;
+    const tsweb_abort_outcome oc = tsweb_aborter_prepare(ab, b->ids[i], TSWEB_ABORT_TIMEOUT_S, &ans);
+    if (oc == TSWEB_ABORT_DENIED || oc == TSWEB_ABORT_ERROR) {
+      snprintf(err, err_size, "%s", ans.err);
+      free(b);
+      tsweb_aborter_stop(ab);
+      return NULL;
+    }
+  }
+  free(b);
+  return ab;
+}
+
 int main(int argc, char **argv) {
-  enum { OPT_DOMAIN = 256, OPT_LISTEN, OPT_HISTORY, OPT_SECURE, OPT_ASSETS, OPT_VERSION };
+  enum {
+    OPT_DOMAIN = 256,
+    OPT_LISTEN,
+    OPT_HISTORY,
+    OPT_SECURE,
+    OPT_ASSETS,
+    OPT_ALLOW_ABORT,
+    OPT_VERSION
+  };
   static const struct option longopts[] = {
       {"domain", required_argument, NULL, OPT_DOMAIN},
       {"listen", required_argument, NULL, OPT_LISTEN},
       {"history", required_argument, NULL, OPT_HISTORY},
       {"secure", required_argument, NULL, OPT_SECURE},
       {"assets", required_argument, NULL, OPT_ASSETS},
+      {"allow-abort", no_argument, NULL, OPT_ALLOW_ABORT},
       {"version", no_argument, NULL, OPT_VERSION},
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
@@ -139,6 +209,7 @@ int main(int argc, char **argv) {
   char host[256] = "127.0.0.1", assets[PATH_MAX + 32] = "";
   uint16_t port = 8080;
   const char *secure = NULL;
+  bool allow_abort = false;
   opterr = 0;
   int c;
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
@@ -177,6 +248,9 @@ int main(int argc, char **argv) {
     case OPT_ASSETS:
       snprintf(assets, sizeof assets, "%s", optarg);
       break;
+    case OPT_ALLOW_ABORT:
+      allow_abort = true;
+      break;
     case ':':
       fprintf(stderr, "trishake-web: %s needs a value (--help)\n", argv[optind - 1]);
       return 2;
@@ -210,22 +284,32 @@ int main(int argc, char **argv) {
     tsweb_lab_free(lab);
     return 1;
   }
-  tsweb_http *h = tsweb_http_start(host, port, assets, lab, err, sizeof err);
+  tsweb_aborter *ab = NULL;
+  if (allow_abort && !(ab = start_aborter(&s, lab, (uint32_t)domain, secure, err, sizeof err))) {
+    fprintf(stderr, "trishake-web: --allow-abort: %s\n", err);
+    tsdc_session_close(&s);
+    tsweb_lab_free(lab);
+    return 1;
+  }
+  tsweb_http *h = tsweb_http_start(host, port, assets, lab, ab, err, sizeof err);
   if (!h) {
     fprintf(stderr, "trishake-web: %s\n", err);
+    tsweb_aborter_stop(ab);
     tsdc_session_close(&s);
     tsweb_lab_free(lab);
     return 1;
   }
   const bool v6 = strchr(host, ':') != NULL;
-  fprintf(stderr, "trishake-web: serving http://%s%s%s:%u/ (domain %lu)\n", v6 ? "[" : "", host,
-          v6 ? "]" : "", (unsigned)tsweb_http_port(h), domain);
+  fprintf(stderr, "trishake-web: serving http://%s%s%s:%u/ (domain %lu%s)\n", v6 ? "[" : "",
+          host, v6 ? "]" : "", (unsigned)tsweb_http_port(h), domain,
+          ab ? ", aborts allowed" : ", read-only");
   const tsdc_monitor_callbacks cb = {.state = on_state, .status = on_status, .info = on_info,
                                      .table = on_table, .ctx = lab};
   const tsdc_outcome oc = tsdc_monitor(&s, 0, &stop_flag, &cb, err, sizeof err);
   if (oc != TSDC_OK) fprintf(stderr, "trishake-web: %s\n", err);
   tsweb_lab_close(lab); /* the streams end, */
   tsweb_http_stop(h);   /* then their threads, */
+  tsweb_aborter_stop(ab);
   tsdc_session_close(&s);
   tsweb_lab_free(lab);
   return oc == TSDC_OK ? 0 : 1;
