@@ -4,3 +4,7 @@ tsk_add_shell_tests(web NAMES usage api abort)
 tsk_add_shell_tests(web SERIAL TIMEOUT 150 NAMES page page_abort ENV
   "TSWEB_NODE_MODULES=${PROJECT_SOURCE_DIR}/clients/web/node_modules"
   "TSWEB_SCREENSHOT=${CMAKE_BINARY_DIR}/web-monitor.png")
+# Under DDS Security, with the test PKI that tests/security makes.
+tsk_add_shell_tests(web TIMEOUT 120 NAMES secure_abort ENV
+  "TRISHAKE_PKI=${CMAKE_BINARY_DIR}/tests/security/pki/main")
+set_tests_properties(web_secure_abort PROPERTIES FIXTURES_REQUIRED sec_pki)

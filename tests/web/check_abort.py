@@ -3,6 +3,7 @@
 
 usage: check_abort.py URL readonly REQUEST_ID
        check_abort.py URL abort REQUEST_ID      (its run must be running)
+       check_abort.py URL abort-only REQUEST_ID (the good abort alone)
        check_abort.py URL again REQUEST_ID      (finished: 409)
        check_abort.py URL table-silent TABLE_PID
 """
@@ -89,7 +90,7 @@ if what == "readonly":
         fail(f"{arg} no longer running after a read-only abort")
     print(f"ok read-only gateway: /api/config {cfg}; POST /api/abort 403: {o['error']}")
 
-elif what == "abort":
+elif what in ("abort", "abort-only"):
     code, cfg = jcall("/api/config")
     if code != 200 or cfg != {"abort_enabled": True}:
         fail(f"/api/config of an --allow-abort gateway: {code} {cfg}")
@@ -117,6 +118,8 @@ elif what == "abort":
         ("a 5000-byte body", 413,
          lambda: abort({"bench": "bench-1", "request_id": arg, "pad": "x" * 5000})),
     ]
+    if what == "abort-only":
+        bad = []
     for name, want, do in bad:
         code, o = do()
         if code != want or not isinstance(o, dict) or not o.get("error"):

@@ -48,14 +48,14 @@ const fail = (why) => { console.error("FAIL: " + why); process.exit(1); };
       await button.waitFor({ timeout: 5000 }).catch(() => fail(`no abort button for ${rid}`));
       let asked = "";
       page.once("dialog", (d) => { asked = d.message(); d.dismiss(); });
-      await button.click();
+      await button.click({ timeout: 5000 });
       await page.waitForTimeout(1500);
       if (!asked.includes(rid)) fail(`no confirmation naming ${rid} (asked: "${asked}")`);
       if ((await row.locator("td.state-RUNNING").count()) !== 1) fail(`${rid} stopped running after a dismissed confirmation`);
       if (await button.isDisabled()) fail("the button is disabled after a dismissed confirmation");
       console.log(`ok confirmation dismissed ("${asked}"): ${rid} still RUNNING`);
       page.once("dialog", (d) => d.accept());
-      await button.click();
+      await button.click({ timeout: 5000 });
       const disabled = await button.isDisabled().catch(() => null);
       await card.locator(".abort-outcome").filter({ hasText: "abort sent" }).waitFor({ timeout: 10000 })
         .catch(async () => fail(`no "abort sent" on the card: ${await card.locator(".abort-outcome").innerText()}`));
@@ -69,7 +69,9 @@ const fail = (why) => { console.error("FAIL: " + why); process.exit(1); };
       const t0 = Date.now();
       process.kill(Number(process.env.TSWEB_TABLE_PID), "SIGKILL");
       await card.locator(".table-silent:not([hidden])").waitFor({ timeout: 2000 })
-        .catch(() => fail("the card did not show the table silent within 2 s of its SIGKILL"));
+        .catch(async () => fail("the card did not show the table silent within 2 s of its SIGKILL; /api/benches: " +
+                                JSON.stringify((await (await fetch(url + "api/benches")).json())
+                                  .map((b) => [b.bench, b.table_silent, b.server_silent]))));
       if (await card.locator(".silent").isVisible()) fail("the server is shown silent with its table");
       console.log(`ok table silent shown ${Date.now() - t0} ms after the table's SIGKILL; server not silent`);
     }

@@ -14,15 +14,6 @@ TABLE=required start_daemon $DOMAIN --lead-time 0.5
 start_answering_table table
 TABLE_PID=$TPID
 
-stop_web() {
-  kill -TERM "$WEB_PID"
-  n=0
-  while kill -0 "$WEB_PID" 2>/dev/null; do
-    n=$((n + 1)); [ $n -gt 100 ] && fail "trishake-web did not stop within 5 s of SIGTERM"
-    sleep 0.05
-  done
-}
-
 # Read-only.
 start_web
 grep -q 'read-only' "$WORK/web.log" || fail "no read-only in: $(cat "$WORK/web.log")"

@@ -20,12 +20,7 @@ page() { # MODE REQUEST_ID DURATION_S
 }
 start_web
 page readonly pa-ro-1 3
-kill -TERM "$WEB_PID"
-n=0
-while kill -0 "$WEB_PID" 2>/dev/null; do
-  n=$((n + 1)); [ $n -gt 100 ] && fail "trishake-web did not stop within 5 s of SIGTERM"
-  sleep 0.05
-done
+stop_web
 start_web --allow-abort
 page abort pa-run-1 10
 grep -q "pa-run-1 REQ_ABORTED" "$WORK/daemon.log" || fail "pa-run-1 not ABORTED in the daemon's log"

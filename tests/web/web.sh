@@ -16,3 +16,15 @@ start_web() {
 
 # vm_rss_kb PID: the resident memory of PID (kB).
 vm_rss_kb() { awk '/^VmRSS:/ {print $2}' "/proc/$1/status"; }
+
+# stop_web: SIGTERM to the gateway, waited for (bounded: 5 s); it must exit 0.
+stop_web() {
+  kill -TERM "$WEB_PID"
+  n=0
+  while kill -0 "$WEB_PID" 2>/dev/null; do
+    n=$((n + 1)); [ $n -gt 100 ] && fail "trishake-web did not stop within 5 s of SIGTERM"
+    sleep 0.05
+  done
+  wait "$WEB_PID"; rc=$?
+  [ $rc = 0 ] || fail "trishake-web after SIGTERM: exit $rc"
+}
