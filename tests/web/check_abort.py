@@ -2,7 +2,7 @@
 """trishake-web's POST /api/abort and table_silent (tests/web/test_abort.sh).
 
 usage: check_abort.py URL readonly REQUEST_ID
-       check_abort.py URL abort REQUEST_ID      (its run must be running)
+       check_abort.py URL abort REQUEST_ID [QUEUED_ID]  (the run running, QUEUED_ID queued)
        check_abort.py URL abort-only REQUEST_ID (the good abort alone)
        check_abort.py URL again REQUEST_ID      (finished: 409)
        check_abort.py URL table-silent TABLE_PID
@@ -127,6 +127,15 @@ elif what in ("abort", "abort-only"):
         if state_of("bench-1", arg) != "RUNNING":
             fail(f"{name}: {arg} is no longer running")
         print(f"ok {name}: {code} {o['error']}")
+    if len(sys.argv) > 4:
+        queued = sys.argv[4]
+        wait_state(queued, {"QUEUED"}, 10)
+        code, o = abort({"bench": "bench-1", "request_id": queued})
+        if code != 200 or o.get("state") != "ABORTED" or not o.get("final"):
+            fail(f"the abort of queued {queued}: {code} {o}, expected 200, ABORTED")
+        if state_of("bench-1", arg) != "RUNNING":
+            fail(f"the abort of queued {queued} stopped {arg}")
+        print(f"ok the abort of queued {queued}: 200 {o}; {arg} still RUNNING")
     code, _, _ = call("/api/abort")
     if code != 405:
         fail(f"GET /api/abort: {code}, expected 405")

@@ -2,9 +2,10 @@
 # trishake-web's POST /api/abort (tests/web/check_abort.py): read-only (the
 # default) it refuses (403) and the run goes on to DONE; with --allow-abort
 # bad requests (type, Origin, JSON, unknown bench or request, a big body)
-# get their status and change nothing, a good one aborts the running run
-# (ABORTED, its submit exits 6), the same again is refused (409). Then the
-# table SIGKILLed: table_silent, the server not silent.
+# get their status and change nothing, good ones abort a queued request and
+# then the running run (ABORTED, their submits exit 6), the same again is
+# refused (409). Then the table SIGKILLed: table_silent, the server not
+# silent.
 . "$(dirname "$0")/../dds/harness.sh"
 . "$(dirname "$0")/../dds/table.sh"
 . "$(dirname "$0")/web.sh"
@@ -32,8 +33,13 @@ grep -q 'aborts allowed' "$WORK/web.log" || fail "no 'aborts allowed' in: $(cat 
 spawn timeout 30 "$BIN/trishake" submit --domain $DOMAIN --mode run --profile paper-1 \
   --duration 8 --request-id ab-run-1 --out "$WORK/ab.csv"
 RUN=$LAST
-$CHECK "$WEB_URL" abort ab-run-1 || fail "check_abort.py abort: exit $?; gateway log: $(tail -n 20 "$WORK/web.log")"
+wait_for_log "ab-run-1 from" 10 || fail "ab-run-1 never started"
+spawn timeout 30 "$BIN/trishake" submit --domain $DOMAIN --mode run --profile paper-2 \
+  --duration 1 --request-id ab-q-1 --out "$WORK/q.csv"
+QUEUED=$LAST
+$CHECK "$WEB_URL" abort ab-run-1 ab-q-1 || fail "check_abort.py abort: exit $?; gateway log: $(tail -n 20 "$WORK/web.log")"
 expect_exit 6 "$RUN" "ab-run-1's submit (aborted)"
+expect_exit 6 "$QUEUED" "ab-q-1's submit (aborted while queued)"
 grep -q "ab-run-1 REQ_ABORTED" "$WORK/daemon.log" || fail "ab-run-1 not ABORTED in the daemon's log"
 echo "ok ab-run-1 ABORTED, its submit exited 6"
 $CHECK "$WEB_URL" again ab-run-1 || fail "check_abort.py again: exit $?"

@@ -7,6 +7,8 @@ W=$BIN/trishake-web
 "$W" --help >"$WORK/help" || fail "--help: exit $?"
 grep -q '^usage: trishake-web ' "$WORK/help" || fail "--help: no usage line"
 grep -q -- '--listen ADDR:PORT' "$WORK/help" || fail "--help: no --listen"
+grep -q -- '--allow-abort' "$WORK/help" || fail "--help: no --allow-abort"
+grep -q -- 'POST /api/abort' "$WORK/help" || fail "--help: no POST /api/abort"
 "$W" --version | grep -q '^trishake-web [0-9]' || fail "--version"
 bad() {
   want=$1; shift
