@@ -6,6 +6,7 @@ usage: check_abort.py URL readonly REQUEST_ID
        check_abort.py URL abort-only REQUEST_ID (the good abort alone)
        check_abort.py URL again REQUEST_ID      (finished: 409)
        check_abort.py URL table-silent TABLE_PID
+       check_abort.py URL stalled REQUEST_ID    (the daemon stopped: 504)
 """
 import json
 import os
@@ -172,5 +173,14 @@ elif what == "table-silent":
     if b["server_silent"]:
         fail("the server is marked silent with its table")
     print(f"ok table_silent {dt:.2f} s after the table's SIGKILL; server_silent false")
+elif what == "stalled":
+    t0 = time.monotonic()
+    code, o = abort({"bench": "bench-1", "request_id": arg})
+    dt = time.monotonic() - t0
+    if code != 504 or o.get("accepted") is not False or not o.get("error"):
+        fail(f"an abort to a stopped daemon: {code} {o}, expected 504")
+    if not 4.0 < dt < 8.0:
+        fail(f"the 504 came after {dt:.2f} s, expected the abort's timeout (5 s)")
+    print(f"ok an abort to a stopped daemon: 504 after {dt:.2f} s: {o['error']}")
 else:
     fail("unknown check " + what)

@@ -5,7 +5,7 @@
 # get their status and change nothing, good ones abort a queued request and
 # then the running run (ABORTED, their submits exit 6), the same again is
 # refused (409). Then the table SIGKILLed: table_silent, the server not
-# silent.
+# silent; and the daemon stopped (SIGSTOP): an abort gets 504.
 . "$(dirname "$0")/../dds/harness.sh"
 . "$(dirname "$0")/../dds/table.sh"
 . "$(dirname "$0")/web.sh"
@@ -19,7 +19,7 @@ TABLE_PID=$TPID
 start_web
 grep -q 'read-only' "$WORK/web.log" || fail "no read-only in: $(cat "$WORK/web.log")"
 spawn timeout 30 "$BIN/trishake" submit --domain $DOMAIN --mode run --profile paper-1 \
-  --duration 2 --request-id ro-run-1 --out "$WORK/ro.csv"
+  --duration 5 --request-id ro-run-1 --out "$WORK/ro.csv"
 RUN=$LAST
 $CHECK "$WEB_URL" readonly ro-run-1 || fail "check_abort.py readonly: exit $?"
 expect_exit 0 "$RUN" "ro-run-1's submit"
@@ -44,6 +44,9 @@ grep -q "ab-run-1 REQ_ABORTED" "$WORK/daemon.log" || fail "ab-run-1 not ABORTED 
 echo "ok ab-run-1 ABORTED, its submit exited 6"
 $CHECK "$WEB_URL" again ab-run-1 || fail "check_abort.py again: exit $?"
 $CHECK "$WEB_URL" table-silent "$TABLE_PID" || fail "check_abort.py table-silent: exit $?"
+kill -STOP "$DPID"
+$CHECK "$WEB_URL" stalled ab-run-1 || fail "check_abort.py stalled: exit $?"
+kill -CONT "$DPID"
 kill -0 "$WEB_PID" || fail "trishake-web died"
 stop_web
 echo "ok"

@@ -80,6 +80,12 @@ static control *control_of(tsweb_aborter *a, const char *bench, tsweb_abort_answ
 /* The DDS work of one job (the abort thread, no lock held). */
 static void run_job(tsweb_aborter *a, job *j) {
   tsweb_abort_answer *ans = &j->ans;
+  /* Past its deadline its HTTP client is told 504 (or has been): an abort
+   * sent now would come as a surprise. */
+  if (tsdc_now_s() >= j->deadline_s) {
+    say(ans, TSWEB_ABORT_TIMEOUT, "waited too long behind other aborts: not sent");
+    return;
+  }
   control *c = control_of(a, j->bench, ans);
   if (!c) return;
   char err[1400];
@@ -201,7 +207,9 @@ static tsweb_abort_outcome submit(tsweb_aborter *a, bool prepare_only, const cha
   if (j->done)
     *ans = j->ans;
   else
-    say(ans, TSWEB_ABORT_TIMEOUT, "the abort thread did not answer in time");
+    say(ans, TSWEB_ABORT_TIMEOUT,
+        "no answer in time (an abort already sent may still take effect: see the request's "
+        "status)");
   release(j);
   pthread_mutex_unlock(&a->lock);
   return ans->outcome;
