@@ -17,12 +17,5 @@ timeout 20 "$BIN/trishake" status --domain $DOMAIN --json --long >"$WORK/status.
 timeout 120 python3 "$(dirname "$0")/check_api.py" "$WEB_URL" "$WORK/status.json" web-api-1 \
   "$WEB_PID" || fail "check_api.py: exit $?; gateway log: $(tail -n 20 "$WORK/web.log")"
 kill -0 "$WEB_PID" || fail "trishake-web died"
-kill -TERM "$WEB_PID"
-n=0
-while kill -0 "$WEB_PID" 2>/dev/null; do
-  n=$((n + 1)); [ $n -gt 100 ] && fail "trishake-web did not stop within 5 s of SIGTERM"
-  sleep 0.05
-done
-wait "$WEB_PID"; rc=$?
-[ $rc = 0 ] || fail "trishake-web after SIGTERM: exit $rc"
+stop_web
 echo "ok trishake-web stopped on SIGTERM (exit 0)"

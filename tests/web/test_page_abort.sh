@@ -9,12 +9,13 @@
 : "${TSWEB_NODE_MODULES:?}"
 [ -x /usr/bin/chromium ] || fail "no /usr/bin/chromium (tools/dev setup installs it)"
 DOMAIN=211
-# As test_page.sh: the browser at nice 10, half a second of lead, the fake table.
+# As test_page.sh: the browser at nice 10, half a second of lead, the fake
+# table. The aborted run is long: a browser on a loaded host is slow to click.
 TABLE=required start_daemon $DOMAIN --lead-time 0.5
 start_answering_table table
 page() { # MODE REQUEST_ID DURATION_S
   TSWEB_REQUEST=$2 TSWEB_TABLE_PID=$TPID TSWEB_NODE_MODULES=$TSWEB_NODE_MODULES \
-  TSWEB_SUBMIT="timeout 30 $BIN/trishake submit --domain $DOMAIN --mode run --profile paper-1 --duration $3 --request-id $2 --out $WORK/$2.csv" \
+  TSWEB_SUBMIT="timeout 60 $BIN/trishake submit --domain $DOMAIN --mode run --profile paper-1 --duration $3 --request-id $2 --out $WORK/$2.csv" \
     timeout 90 nice -n 10 node "$(dirname "$0")/page_abort.cjs" "$WEB_URL" "$1" ||
     fail "page_abort.cjs $1: exit $?; gateway log: $(tail -n 20 "$WORK/web.log")"
 }
@@ -22,6 +23,6 @@ start_web
 page readonly pa-ro-1 3
 stop_web
 start_web --allow-abort
-page abort pa-run-1 10
+page abort pa-run-1 40
 grep -q "pa-run-1 REQ_ABORTED" "$WORK/daemon.log" || fail "pa-run-1 not ABORTED in the daemon's log"
 echo "ok"
