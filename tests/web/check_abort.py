@@ -8,6 +8,7 @@ usage: check_abort.py URL readonly REQUEST_ID
        check_abort.py URL table-silent TABLE_PID
        check_abort.py URL stalled REQUEST_ID    (the daemon stopped: 504)
 """
+import http.client
 import json
 import os
 import signal
@@ -50,6 +51,17 @@ JSON = {"Content-Type": "application/json"}
 def abort(obj, headers=JSON, raw=None):
     body = raw if raw is not None else json.dumps(obj).encode()
     return jcall("/api/abort", method="POST", body=body, headers=headers)
+
+
+def chunked(pieces):
+    """POST /api/abort with a chunked body (no Content-Length: read as it comes)."""
+    h, port = host.split(":")
+    conn = http.client.HTTPConnection(h, int(port), timeout=15)
+    conn.request("POST", "/api/abort", body=iter(pieces), headers=JSON, encode_chunked=True)
+    r = conn.getresponse()
+    code, body = r.status, r.read()
+    conn.close()
+    return code, json.loads(body)
 
 
 def state_of(bench, rid):
@@ -116,6 +128,7 @@ elif what in ("abort", "abort-only"):
          lambda: abort(None, raw=('{"bench":"bench-1","request_id":"%s","bench":"x"}' % arg).encode())),
         ("unknown bench", 404, lambda: abort({"bench": "bench-9", "request_id": arg})),
         ("unknown request", 404, lambda: abort({"bench": "bench-1", "request_id": "nobody"})),
+        ("a 6000-byte chunked body", 413, lambda: chunked([b"{" + b" " * 2999, b" " * 3000])),
         ("a 5000-byte body", 413,
          lambda: abort({"bench": "bench-1", "request_id": arg, "pad": "x" * 5000})),
     ]

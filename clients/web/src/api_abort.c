@@ -83,7 +83,7 @@ char *tsweb_api_abort(tsweb_lab *lab, tsweb_aborter *a, struct MHD_Connection *c
     return error(code, MHD_HTTP_FORBIDDEN, "Content-Type: application/json is needed");
   if (!same_origin(c))
     return error(code, MHD_HTTP_FORBIDDEN, "Origin is not this gateway's page");
-  if (p->too_big) return error(code, MHD_HTTP_CONTENT_TOO_LARGE, "the body is over 4096 bytes");
+  if (p->too_big) return error(code, MHD_HTTP_CONTENT_TOO_LARGE, TSWEB_POST_TOO_BIG);
   json_error_t jerr;
   json_t *o = json_loadb(p->buf, p->len, JSON_REJECT_DUPLICATES, &jerr);
   if (!o) {

@@ -13,8 +13,9 @@
 #include "abort.h"
 #include "lab.h"
 
-/* The largest body taken (a bigger one is answered 413). */
+/* The largest body taken (a bigger one is answered 413, with this). */
 enum { TSWEB_POST_MAX = 4096 };
+#define TSWEB_POST_TOO_BIG "the body is over 4096 bytes"
 
 /* A body as it comes in pieces: at most TSWEB_POST_MAX bytes kept. */
 typedef struct tsweb_post {

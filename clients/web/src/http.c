@@ -153,6 +153,13 @@ static bool is_abort(const char *method, const char *url) {
   return strcmp(method, MHD_HTTP_METHOD_POST) == 0 && strcmp(url, "/api/abort") == 0;
 }
 
+/* A Content-Length over the bound: answered before the body is read (one
+ * without it, chunked, is cut at the bound as it comes). */
+static bool too_long(struct MHD_Connection *c) {
+  const char *n = MHD_lookup_connection_value(c, MHD_HEADER_KIND, MHD_HTTP_HEADER_CONTENT_LENGTH);
+  return n && strtoull(n, NULL, 10) > TSWEB_POST_MAX;
+}
+
 static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *url,
                               const char *method, const char *version, const char *upload,
                               size_t *upload_size, void **req_cls) {
@@ -161,6 +168,8 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
   /* The first call is for the headers alone: a body, if any, follows. An
    * abort's body is kept (bounded), any other read and ignored. */
   if (*req_cls == NULL) {
+    if (h->aborter && is_abort(method, url) && too_long(c))
+      return send_error(c, MHD_HTTP_CONTENT_TOO_LARGE, TSWEB_POST_TOO_BIG);
     tsweb_post *p = h->aborter && is_abort(method, url) ? calloc(1, sizeof *p) : NULL;
     if (h->aborter && is_abort(method, url) && !p) return MHD_NO;
     *req_cls = p ? (void *)p : (void *)h;
