@@ -87,6 +87,7 @@ function showBench(o) {
   $(b.el, ".queue").textContent = q.length ? `queue: ${q.map((x) => x.request_id).join(", ")}` : "queue: empty";
   showAborts(b, o.requests || []);
   const t = o.table;
+  b.tableAt = t && o.table_age_s !== null ? performance.now() - 1000 * o.table_age_s : 0;
   $(b.el, ".table").textContent = t
     ? `table: ${t.mode} · ${t.plant} on ${t.host} · executed ${t.samples_executed} · late ${t.late_samples} · ` +
       `underruns ${t.underruns}` + (t.fault !== "NONE" ? ` · fault ${t.fault}: ${t.message}` : "")
@@ -208,7 +209,7 @@ async function loadAll() {
 
 // A bench is silent when the gateway says so, or when no state has come for
 // its silence time (three monitor periods, at least 1 s) while the gateway
-// itself is heard.
+// itself is heard; its table likewise (no TableState for 1 s).
 function refresh() {
   const now = performance.now();
   const linkOk = now - lastTickAt < 2000;
@@ -221,7 +222,8 @@ function refresh() {
     const after = Math.max(rate > 0 ? 3 / rate : 1, 1) * 1000;
     const silent = gatewaySilent.has(b.id) || !b.lastStateAt || now - b.lastStateAt > after;
     $(b.el, ".silent").hidden = !silent;
-    $(b.el, ".table-silent").hidden = !tablesSilent.has(b.id);
+    const tableSilent = tablesSilent.has(b.id) || (b.tableAt > 0 && now - b.tableAt > 1000);
+    $(b.el, ".table-silent").hidden = !tableSilent;
     b.el.classList.toggle("is-silent", silent);
     $(b.el, ".age").textContent = b.lastStateAt
       ? `state ${((now - b.lastStateAt) / 1000).toFixed(1)} s ago` : "no state yet";

@@ -224,6 +224,8 @@ static json_t *bench_json(const tsweb_lab *lab, const bench *b, double now_s) {
   json_object_set_new(o, "monitor_rate_hz", json_real(b->info.monitor_rate_hz));
   json_object_set_new(o, "server_silent", json_boolean(silent(b, now_s)));
   json_object_set_new(o, "table_silent", json_boolean(table_silent(b, now_s)));
+  json_object_set_new(o, "table_age_s",
+                      b->have_table ? json_real(now_s - b->table_at_s) : json_null());
   json_object_set_new(o, "state_age_s",
                       b->have_state ? json_real(now_s - b->state_at_s) : json_null());
   json_object_set_new(o, "live", b->have_state ? live_json(&b->state) : json_null());

@@ -41,7 +41,8 @@ void tsweb_lab_table(tsweb_lab *lab, const tsdc_table_info *t, int64_t wall_ns);
 /* JSON texts (malloc'd, the caller frees; NULL: no memory).
  * benches: every bench with a server (status --json --long's fields, and
  * "table", "live", "server_silent", "table_silent" (a table seen, none of
- * its states since its silence time), "state_age_s", "history_size").
+ * its states since its silence time), "state_age_s", "table_age_s",
+ * "history_size").
  * requests: the requests of `bench` seen, newest first; *known false (and
  * NULL) when no such bench. */
 char *tsweb_lab_benches_json(tsweb_lab *lab);
