@@ -8,7 +8,7 @@
 //                                     table SIGKILLed: "table silent" within
 //                                     2 s, the server not silent
 // env: TSWEB_NODE_MODULES, TSWEB_SUBMIT (the run, request id in TSWEB_REQUEST),
-// TSWEB_TABLE_PID.
+// TSWEB_TABLE_PID, TSWEB_SCREENSHOT (the card with its button, saved there).
 "use strict";
 const { spawn } = require("child_process");
 const { fail, withPage } = require("./browser.cjs");
@@ -37,6 +37,7 @@ withPage(url, async (page, errors) => {
     console.log(`ok ${rid} DONE`);
   } else {
     await button.waitFor({ timeout: 5000 }).catch(() => fail(`no abort button for ${rid}`));
+  if (process.env.TSWEB_SCREENSHOT) await card.screenshot({ path: process.env.TSWEB_SCREENSHOT });
     let asked = "";
     page.once("dialog", (d) => { asked = d.message(); d.dismiss(); });
     await button.click({ timeout: 5000 });

@@ -6,7 +6,7 @@
 . "$(dirname "$0")/../dds/harness.sh"
 . "$(dirname "$0")/../dds/table.sh"
 . "$(dirname "$0")/web.sh"
-: "${TSWEB_NODE_MODULES:?}"
+: "${TSWEB_NODE_MODULES:?}" "${TSWEB_SCREENSHOT:?}"
 [ -x /usr/bin/chromium ] || fail "no /usr/bin/chromium (tools/dev setup installs it)"
 DOMAIN=211
 # As test_page.sh: the browser at nice 10, half a second of lead, the fake
