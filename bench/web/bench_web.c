@@ -354,10 +354,12 @@ static int page_figures(bench *b) {
   return 0;
 }
 
+/* Of an even count, the mean of the middle two. */
 static double median(const double *v, int n) {
   double w[20];
   memcpy(w, v, (size_t)n * sizeof *w);
-  return percentile(w, (size_t)n, 0.5);
+  qsort(w, (size_t)n, sizeof *w, cmp_double);
+  return n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
 }
 
 static void print_list(const char *name, const double *v, int n, const char *unit) {

@@ -1,6 +1,7 @@
-/* Clients of trishake-web's event stream (sse.h). Each client is a
- * thread in curl_easy_perform: the write callback splits the stream into
- * events (lines, an empty line ends one) and times the states. */
+/* Clients of trishake-web's event stream (sse.h). One thread drives every
+ * client's transfer (a libcurl multi handle), so that the clients' side
+ * costs the machine one thread, not N: the write callback splits a stream
+ * into events (lines, an empty line ends one) and times the states. */
 #include "sse.h"
 
 #include <curl/curl.h>
@@ -17,9 +18,8 @@ enum { LINE_MAX_BYTES = 1 << 20 };
 
 typedef struct client {
   struct tsb_sse_pool *pool;
-  pthread_t thread;
-  bool started;
   CURL *curl;
+  bool added, done; /* to the multi handle; its transfer ended */
   tsb_sse_stats st;
   char *line; /* the line being read */
   size_t line_len, line_cap;
@@ -35,6 +35,9 @@ struct tsb_sse_pool {
   char url[512];
   int n;
   client *c;
+  CURLM *multi;
+  pthread_t thread;
+  bool started;
   atomic_bool stop, record;
   atomic_int ready, running;
 };
@@ -111,7 +114,6 @@ static void on_line(client *c, char *line, size_t len) {
 static size_t on_bytes(char *buf, size_t size, size_t nmemb, void *ctx) {
   client *c = ctx;
   const size_t n = size * nmemb;
-  if (atomic_load(&c->pool->stop)) return 0;
   for (size_t i = 0; i < n; i++) {
     if (buf[i] == '\n') {
       if (c->line) c->line[c->line_len] = '\0';
@@ -134,27 +136,43 @@ static size_t on_bytes(char *buf, size_t size, size_t nmemb, void *ctx) {
   return n;
 }
 
-/* libcurl calls it often (also with no bytes coming): the way a stop gets in. */
-static int on_progress(void *ctx, curl_off_t a, curl_off_t b, curl_off_t c_, curl_off_t d) {
-  (void)a;
-  (void)b;
-  (void)c_;
-  (void)d;
-  return atomic_load(&((client *)ctx)->pool->stop) ? 1 : 0;
-}
-
-static void *run(void *arg) {
-  client *c = arg;
-  const CURLcode rc = curl_easy_perform(c->curl);
+/* The end of client c's transfer. */
+static void ended(client *c, CURLcode rc) {
+  c->done = true;
   c->st.ended_s = tsb_mono_s();
   c->st.curl_result = (int)rc;
   curl_easy_getinfo(c->curl, CURLINFO_RESPONSE_CODE, &c->st.http_code);
-  c->st.stopped = atomic_load(&c->pool->stop) &&
-                  (rc == CURLE_WRITE_ERROR || rc == CURLE_ABORTED_BY_CALLBACK) && !c->too_long;
-  if (rc != CURLE_OK && !c->st.stopped && !c->st.error[0])
+  if (c->too_long) {
+    snprintf(c->st.error, sizeof c->st.error, "a line over %d bytes", LINE_MAX_BYTES);
+  } else if (rc != CURLE_OK && !c->st.error[0]) {
     snprintf(c->st.error, sizeof c->st.error, "%s", curl_easy_strerror(rc));
-  if (c->too_long) snprintf(c->st.error, sizeof c->st.error, "a line over %d bytes", LINE_MAX_BYTES);
+  }
   atomic_fetch_sub(&c->pool->running, 1);
+}
+
+/* Every transfer, until each has ended or the stop comes; those still
+ * going then are marked stopped. */
+static void *run(void *arg) {
+  tsb_sse_pool *p = arg;
+  int still = p->n;
+  while (still > 0 && !atomic_load(&p->stop)) {
+    if (curl_multi_perform(p->multi, &still) != CURLM_OK) break;
+    CURLMsg *m;
+    int left;
+    while ((m = curl_multi_info_read(p->multi, &left)))
+      if (m->msg == CURLMSG_DONE) {
+        client *c = NULL;
+        curl_easy_getinfo(m->easy_handle, CURLINFO_PRIVATE, (char **)&c);
+        if (c && !c->done) ended(c, m->data.result);
+      }
+    if (still > 0 && curl_multi_poll(p->multi, NULL, 0, 100, NULL) != CURLM_OK) break;
+  }
+  for (int i = 0; i < p->n; i++)
+    if (p->c[i].added && !p->c[i].done) {
+      p->c[i].st.stopped = atomic_load(&p->stop);
+      ended(&p->c[i], CURLE_ABORTED_BY_CALLBACK);
+      if (p->c[i].st.stopped) p->c[i].st.error[0] = '\0';
+    }
   return NULL;
 }
 
@@ -168,9 +186,7 @@ static int client_init(tsb_sse_pool *p, client *c) {
   bad |= curl_easy_setopt(c->curl, CURLOPT_CONNECTTIMEOUT, 5L) != CURLE_OK;
   bad |= curl_easy_setopt(c->curl, CURLOPT_WRITEFUNCTION, on_bytes) != CURLE_OK;
   bad |= curl_easy_setopt(c->curl, CURLOPT_WRITEDATA, c) != CURLE_OK;
-  bad |= curl_easy_setopt(c->curl, CURLOPT_NOPROGRESS, 0L) != CURLE_OK;
-  bad |= curl_easy_setopt(c->curl, CURLOPT_XFERINFOFUNCTION, on_progress) != CURLE_OK;
-  bad |= curl_easy_setopt(c->curl, CURLOPT_XFERINFODATA, c) != CURLE_OK;
+  bad |= curl_easy_setopt(c->curl, CURLOPT_PRIVATE, (void *)c) != CURLE_OK;
   bad |= curl_easy_setopt(c->curl, CURLOPT_ERRORBUFFER, c->st.error) != CURLE_OK;
   return bad ? -1 : 0;
 }
@@ -196,22 +212,25 @@ tsb_sse_pool *tsb_sse_start(const char *url, int n, char *err, size_t err_size) 
   atomic_init(&p->record, false);
   atomic_init(&p->ready, 0);
   atomic_init(&p->running, 0);
-  for (int i = 0; i < n; i++) {
+  p->multi = curl_multi_init();
+  bool ok = p->multi != NULL;
+  if (!ok) snprintf(err, err_size, "stream clients: no libcurl multi handle");
+  for (int i = 0; ok && i < n; i++) {
     client *c = &p->c[i];
-    if (client_init(p, c) != 0) {
+    if (client_init(p, c) != 0 || curl_multi_add_handle(p->multi, c->curl) != CURLM_OK) {
       snprintf(err, err_size, "stream clients: client %d: libcurl refused its options", i);
+      ok = false;
       break;
     }
+    c->added = true;
     atomic_fetch_add(&p->running, 1);
-    if (pthread_create(&c->thread, NULL, run, c) != 0) {
-      atomic_fetch_sub(&p->running, 1);
-      snprintf(err, err_size, "stream clients: client %d: no thread", i);
-      break;
-    }
-    c->started = true;
   }
-  if (!p->c[n - 1].started) {
-    tsb_sse_stop(p);
+  if (ok && pthread_create(&p->thread, NULL, run, p) != 0) {
+    snprintf(err, err_size, "stream clients: no thread");
+    ok = false;
+  }
+  p->started = ok;
+  if (!ok) {
     tsb_sse_free(p);
     return NULL;
   }
@@ -250,11 +269,9 @@ int tsb_sse_wait(tsb_sse_pool *p, double timeout_s) {
 
 void tsb_sse_stop(tsb_sse_pool *p) {
   atomic_store(&p->stop, true);
-  for (int i = 0; i < p->n; i++)
-    if (p->c[i].started) {
-      pthread_join(p->c[i].thread, NULL);
-      p->c[i].started = false;
-    }
+  if (p->multi) curl_multi_wakeup(p->multi);
+  if (p->started) pthread_join(p->thread, NULL);
+  p->started = false;
 }
 
 const tsb_sse_stats *tsb_sse_stats_of(const tsb_sse_pool *p, int i) { return &p->c[i].st; }
@@ -263,12 +280,14 @@ void tsb_sse_free(tsb_sse_pool *p) {
   if (!p) return;
   for (int i = 0; i < p->n; i++) {
     client *c = &p->c[i];
+    if (c->added) curl_multi_remove_handle(p->multi, c->curl);
     if (c->curl) curl_easy_cleanup(c->curl);
     if (c->pool) pthread_mutex_destroy(&c->lock);
     free(c->line);
     free(c->data);
     free(c->delays);
   }
+  if (p->multi) curl_multi_cleanup(p->multi);
   free(p->c);
   free(p);
   curl_global_cleanup();

@@ -1,9 +1,9 @@
 /*
  * Clients of trishake-web's event stream, GET /api/stream (prefix
  * tsb_sse), for bench-web and the stream tests: a pool of N clients on
- * libcurl, each on its own thread, splitting the Server-Sent Events and
- * timing every "state" event against the state's own time (its wall_ms,
- * the daemon's source timestamp).
+ * libcurl, all driven by one thread of the pool's, splitting the
+ * Server-Sent Events and timing every "state" event against the state's
+ * own time (its wall_ms, the daemon's source timestamp).
  */
 #ifndef TRISHAKE_BENCH_SSE_H
 #define TRISHAKE_BENCH_SSE_H
