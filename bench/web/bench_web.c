@@ -369,20 +369,29 @@ static void print_list(const char *name, const double *v, int n, const char *uni
 }
 
 static int measure(bench *b) {
-  const int r = b->o.repeat, n = b->o.clients;
-  /* without, with, without, with...: drift on the machine hits both. */
-  for (int k = 0; k < r; k++) {
+  const int n = b->o.clients;
+  int r = 0, failed = 0; /* pairs measured, pairs lost to a failed run */
+  /* without, with, without, with...: drift on the machine hits both. A
+   * pair with a failed run is left out of both sides, and the rest go on. */
+  for (int k = 0; k < b->o.repeat; k++) {
     char id[64];
     snprintf(id, sizeof id, "bench-web-without-%d-%ld", k, (long)getpid());
-    if (paced_run(b, id, &b->pacing_without[k], &b->cpu_without[k]) < 0) return -1;
-    printf("run %d without clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
-           b->pacing_without[k], b->cpu_without[k]);
+    int ok = paced_run(b, id, &b->pacing_without[r], &b->cpu_without[r]) == 0;
+    if (ok)
+      printf("run %d without clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
+             b->pacing_without[r], b->cpu_without[r]);
     snprintf(id, sizeof id, "bench-web-with-%d-%ld", k, (long)getpid());
-    if (run_with_clients(b, id, &b->pacing_with[k], &b->cpu_with[k]) < 0) return -1;
-    printf("run %d with %d clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
-           n, b->pacing_with[k], b->cpu_with[k]);
+    ok = ok && run_with_clients(b, id, &b->pacing_with[r], &b->cpu_with[r]) == 0;
+    if (ok)
+      printf("run %d with %d clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
+             n, b->pacing_with[r], b->cpu_with[r]);
+    else
+      printf("run %d: failed (said why on stderr), left out\n", k);
     fflush(stdout);
+    r += ok;
+    failed += !ok;
   }
+  if (r == 0) return fprintf(stderr, "bench-web: no pair of runs measured\n"), -1;
   const size_t np = b->n_page_delays;
   printf("state_to_page_ms_p50: %.2f ms (%zu state events on %d streams)\n",
          percentile(b->page_delays, np, 0.5), np, n);
@@ -406,7 +415,9 @@ static int measure(bench *b) {
   printf("pacing_error_us_p99_10khz_with_clients: %.1f us (median of %d, %d clients)\n", pw, r, n);
   printf("pacing_with_over_without: %.3f (goal <= 1.10)\n", pw / pwo);
   fflush(stdout);
-  return b->o.page ? page_figures(b) : 0;
+  const int page = b->o.page ? page_figures(b) : 0;
+  if (failed) fprintf(stderr, "bench-web: %d of %d pairs of runs failed\n", failed, b->o.repeat);
+  return failed || page ? -1 : 0;
 }
 
 static int start(bench *b) {
