@@ -246,7 +246,8 @@ static int paced_run(bench *b, const char *id, double *pacing_p99, double *cpu_p
   }
   tsdc_submit_opts so = {.mode = trishake_MODE_RUN, .profile = &v.profile, .rate_hz = 10000,
                          .timeout_s = 60 + b->o.duration_s, .request_id = id};
-  tsdc_submit_result res;
+  tsdc_submit_result res = {0};
+  err[0] = '\0'; /* a failed outcome need not say more than its message */
   const double c0 = cpu_s(b->web), t0 = tsb_mono_s();
   const tsdc_outcome oc = tsdc_submit(&b->submit, &so, &(tsdc_callbacks){0}, &res, err, sizeof err);
   const double c1 = cpu_s(b->web), t1 = tsb_mono_s();
