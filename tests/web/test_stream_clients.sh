@@ -5,7 +5,8 @@
 #     its first to the end of its stream, no resync, its stream open for
 #     the whole run and ended by the gateway stopping (SIGTERM, exit 0);
 #   - the gateway's RSS bounded: from the clients connected to the run's
-#     end it grows by less than RSS_SLACK_KB (default 8192: its ring of
+#     end it grows by less than RSS_SLACK_KB (else TSWEB_RSS_SLACK_KB,
+#     CMake's: 40 MB sanitized; else 8192, its ring of
 #     4096 events, ~1 kB each, fills in ~80 s at 50 states a second, and
 #     50 clients' threads take nothing more as they go);
 #   - the run DONE (no UNDERRUN in the logs), its CSV equal, byte for
@@ -22,7 +23,7 @@ N=${TSWEB_STREAM_CLIENTS:-50}
 # says the server is silent (TSC_SERVER_SILENCE_MIN_S): a longer gap would
 # be a false alarm on every page.
 GAP_MS=${TSWEB_GAP_MS:-1000}
-SLACK_KB=${RSS_SLACK_KB:-8192}
+SLACK_KB=${RSS_SLACK_KB:-${TSWEB_RSS_SLACK_KB:-8192}}
 # Under AddressSanitizer freed memory waits in a quarantine before reuse,
 # 256 MB in all and 1 MB in each thread's own: the gateway's RSS climbed by
 # 50 to 60 MB in a 10 s run with its 50 stream threads, whatever it leaked.
