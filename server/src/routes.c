@@ -42,6 +42,22 @@ static dds_return_t route_create(tsd_server *srv, const char *partition, tsd_rou
   return DDS_RETCODE_OK;
 }
 
+static tsd_route *route_find(tsd_server *srv, const char *partition, int *n) {
+  *n = 0;
+  for (tsd_route *rt = srv->routes; rt; rt = rt->next, (*n)++)
+    if (strcmp(rt->partition, partition) == 0)
+      return rt;
+  return NULL;
+}
+
+/* Takes rt for a request (routes_lock held). */
+static void route_use(tsd_route *rt, tsd_sink *sink) {
+  rt->users++;
+  sink->wr_cmd = rt->wr_cmd;
+  sink->wr_force = rt->wr_force;
+  sink->route = rt;
+}
+
 dds_return_t tsd_sink_acquire(tsd_server *srv, const tsd_request *r, bool per_client,
                               tsd_sink *sink) {
   sink->wr_cmd = srv->wr_cmd;
@@ -49,28 +65,36 @@ dds_return_t tsd_sink_acquire(tsd_server *srv, const tsd_request *r, bool per_cl
   sink->route = NULL;
   if (!per_client || !r->reply_partition[0])
     return DDS_RETCODE_OK;
-  dds_return_t rc = DDS_RETCODE_OK;
+  int n;
   pthread_mutex_lock(&srv->routes_lock);
-  tsd_route *rt = srv->routes;
-  int n = 0;
-  for (; rt && strcmp(rt->partition, r->reply_partition) != 0; rt = rt->next)
-    n++;
-  if (!rt) {
-    if (n >= TSD_ROUTES_MAX)
-      rc = DDS_RETCODE_OUT_OF_RESOURCES;
-    else if ((rc = route_create(srv, r->reply_partition, &rt)) >= 0) {
+  tsd_route *rt = route_find(srv, r->reply_partition, &n);
+  if (rt)
+    route_use(rt, sink);
+  pthread_mutex_unlock(&srv->routes_lock);
+  if (rt)
+    return DDS_RETCODE_OK;
+  /* Made outside the lock (creating writers waits on Cyclone): another
+   * worker may make the same route meanwhile; the second one is dropped. */
+  tsd_route *made = NULL;
+  dds_return_t rc = n >= TSD_ROUTES_MAX ? DDS_RETCODE_OUT_OF_RESOURCES
+                                        : route_create(srv, r->reply_partition, &made);
+  if (made) {
+    pthread_mutex_lock(&srv->routes_lock);
+    if ((rt = route_find(srv, r->reply_partition, &n)) == NULL) {
+      rt = made;
       rt->next = srv->routes;
       srv->routes = rt;
+      made = NULL;
+    }
+    route_use(rt, sink);
+    pthread_mutex_unlock(&srv->routes_lock);
+    if (made) {
+      (void)dds_delete(made->pub);
+      free(made);
+    } else {
       tsd_logf(&srv->log, TSD_DEBUG, "new reply route %s", rt->partition);
     }
   }
-  if (rt && rc >= 0) {
-    rt->users++;
-    sink->wr_cmd = rt->wr_cmd;
-    sink->wr_force = rt->wr_force;
-    sink->route = rt;
-  }
-  pthread_mutex_unlock(&srv->routes_lock);
   if (rc < 0)
     tsd_logf(&srv->log, TSD_WARN, "%s: no writers for reply partition %s (%s); using shared ones",
              r->request_id, r->reply_partition, dds_strretcode(rc));
@@ -166,16 +190,20 @@ void tsd_routes_free(tsd_server *srv) {
 }
 
 void tsd_routes_wait_acks(tsd_server *srv, double deadline_s) {
+  /* The writers copied out: a wait for acks must not hold the lock. */
+  dds_entity_t w[2 * TSD_ROUTES_MAX];
+  size_t n = 0;
   pthread_mutex_lock(&srv->routes_lock);
-  for (tsd_route *rt = srv->routes; rt; rt = rt->next) {
-    double left = deadline_s - tsd_now_s();
+  for (tsd_route *rt = srv->routes; rt && n + 2 <= sizeof w / sizeof w[0]; rt = rt->next) {
+    w[n++] = rt->wr_cmd;
+    w[n++] = rt->wr_force;
+  }
+  pthread_mutex_unlock(&srv->routes_lock);
+  for (size_t i = 0; i < n; i++) {
+    const double left = deadline_s - tsd_now_s();
     if (left <= 0)
       break;
     /* A timeout means a stalled reader: nothing more to do for it. */
-    (void)dds_wait_for_acks(rt->wr_cmd, (dds_duration_t)(left * 1e9));
-    left = deadline_s - tsd_now_s();
-    if (left > 0)
-      (void)dds_wait_for_acks(rt->wr_force, (dds_duration_t)(left * 1e9));
+    (void)dds_wait_for_acks(w[i], (dds_duration_t)(left * 1e9));
   }
-  pthread_mutex_unlock(&srv->routes_lock);
 }
