@@ -41,10 +41,13 @@ kill -TERM "$DPID"; wait "$DPID" 2>/dev/null
 D=104
 start_secure_daemon $D "$PKI_HIGH" # a Cyclone operator still gets in
 t0=$(date +%s)
+# --timeout 8: the client must have discovered the daemon and sent its
+# handshake request before it gives up. With 4 s, on a CI machine running
+# the suite two tests at a time, it gave up first once, and the daemon
+# logged no handshake at all. 20 s leaves room for a loaded machine under ASan.
 expect_fail 7 "GUID is [0-9a-f]+, the daemon logs its own" \
-  tf submit --domain $D --secure "$PKI_HIGH/operator" --profile paper-1 --timeout 4 --out -
-# --timeout 4 bounds it; 15 s leaves room for a loaded machine under ASan.
-[ $(($(date +%s) - t0)) -le 15 ] || fail "the failing order took more than 15 s to fail"
-grep -q "Begin handshake reply failed" "$WORK/daemon.log" ||
+  tf submit --domain $D --secure "$PKI_HIGH/operator" --profile paper-1 --timeout 8 --out -
+[ $(($(date +%s) - t0)) -le 20 ] || fail "the failing order took more than 20 s to fail"
+wait_for_log "Begin handshake reply failed" 5 ||
   fail "expected Cyclone's handshake failure in the daemon log"
 echo ok
