@@ -6,8 +6,8 @@
  * stops every process it started. A program that prints figures, not a
  * timed test.
  *
- *   bench-web [--duration S] [--clients N] [--repeat N] [--domain D]
- *             [--node-modules DIR] [--no-page]
+ *   bench-web [--duration S] [--clients N] [--repeat N] [--benches N]
+ *             [--domain D] [--node-modules DIR] [--no-page]
  */
 #include <errno.h>
 #include <pthread.h>
@@ -26,24 +26,27 @@
 #include "trishake/ddsclient.h"
 
 static const char usage[] =
-    "usage: bench-web [--duration S] [--clients N] [--repeat N] [--domain D]\n"
-    "                 [--node-modules DIR] [--no-page]\n"
+    "usage: bench-web [--duration S] [--clients N] [--repeat N] [--benches N]\n"
+    "                 [--domain D] [--node-modules DIR] [--no-page]\n"
     "\n"
     "Starts trishaked (--table none) and trishake-web on domain D (default 215 to\n"
     "219 by pid) over loopback, then, REPEAT times, a 10 kHz paper-1 run of S s\n"
     "without stream clients and one with N clients on /api/stream, and a last run\n"
-    "with the page in headless chromium. Prints:\n"
+    "with the page in headless chromium, which then shows N benches (N - 1 more\n"
+    "idle daemons, each with its 50 Hz state). Prints:\n"
     "  state_to_page_ms_p50/_p99   a BenchState written -> its state event read on\n"
     "                              the stream (the state's own time), beside\n"
     "                              state_to_monitor_ms_* of a plain DDS reader\n"
     "  gateway_cpu_pct_per_client  the gateway's CPU with N clients / N, beside\n"
     "                              gateway_cpu_pct_no_clients\n"
     "  pacing_error_us_p99_10khz   the daemon's, with and without the clients\n"
-    "  page_fps                    the page's plot redraws a second during a run\n"
+    "  page_fps                    the page's plot redraws a second during a run,\n"
+    "                              with N benches on the page\n"
     "\n"
     "  --duration S       each run's length (default 30)\n"
     "  --clients N        stream clients (default 50, 1 to 400)\n"
     "  --repeat N         pairs of runs without and with clients (default 2)\n"
+    "  --benches N        benches on the page for page_fps (default 4, 1 to 8)\n"
     "  --domain D         DDS domain (0 to 232)\n"
     "  --node-modules DIR playwright-core's node_modules (default the source tree's)\n"
     "  --no-page          no page_fps\n"
@@ -51,7 +54,7 @@ static const char usage[] =
 
 typedef struct opts {
   double duration_s;
-  int clients, repeat;
+  int clients, repeat, benches;
   unsigned domain;
   const char *node_modules;
   int page;
@@ -81,7 +84,7 @@ static int log_has(const char *path, const char *prefix) {
 }
 
 static int parse_opts(int argc, char **argv, opts *o) {
-  *o = (opts){.duration_s = 30, .clients = 50, .repeat = 2,
+  *o = (opts){.duration_s = 30, .clients = 50, .repeat = 2, .benches = 4,
               .domain = 215 + (unsigned)(getpid() % 5), .node_modules = TSB_NODE_MODULES,
               .page = 1};
   for (int i = 1; i < argc; i++) {
@@ -103,15 +106,20 @@ static int parse_opts(int argc, char **argv, opts *o) {
       o->duration_s = strtod(v, &end);
       if (errno || *end || end == v || !(o->duration_s >= 2 && o->duration_s <= 600))
         return fprintf(stderr, "bench-web: --duration: %s: not seconds from 2 to 600\n", v), -1;
-    } else if (!strcmp(a, "--clients") || !strcmp(a, "--repeat") || !strcmp(a, "--domain")) {
+    } else if (!strcmp(a, "--clients") || !strcmp(a, "--repeat") || !strcmp(a, "--domain") ||
+               !strcmp(a, "--benches")) {
       const long n = strtol(v, &end, 10);
-      const long lo = strcmp(a, "--domain") ? 1 : 0, hi = !strcmp(a, "--clients") ? 400
-                                                         : !strcmp(a, "--repeat") ? 20 : 232;
+      const long lo = strcmp(a, "--domain") ? 1 : 0,
+                 hi = !strcmp(a, "--clients")   ? 400
+                      : !strcmp(a, "--repeat")  ? 20
+                      : !strcmp(a, "--benches") ? 8
+                                                : 232;
       if (errno || *end || end == v || n < lo || n > hi)
         return fprintf(stderr, "bench-web: %s: %s: not a number from %ld to %ld\n", a, v, lo, hi),
                -1;
       if (a[2] == 'c') o->clients = (int)n;
       else if (a[2] == 'r') o->repeat = (int)n;
+      else if (a[2] == 'b') o->benches = (int)n;
       else o->domain = (unsigned)n;
     } else if (!strcmp(a, "--node-modules")) {
       o->node_modules = v;
@@ -322,13 +330,28 @@ static int page_figures(bench *b) {
     printf("page_fps: skipped (%s)\n", why);
     return 0;
   }
-  char log[160], secs[32];
+  char log[160], secs[32], nb[16];
   snprintf(log, sizeof log, "%s/page.log", b->dir);
   snprintf(secs, sizeof secs, "%g", b->o.duration_s);
+  snprintf(nb, sizeof nb, "%d", b->o.benches);
+  /* The other benches of a lab page: idle daemons, each publishing its
+   * state at 50 Hz, there for the page phase only (the pairs above
+   * measured one daemon). */
+  pid_t extra[8];
+  int n_extra = 0;
+  for (int k = 2; k <= b->o.benches; k++) {
+    char daemon[PATH_MAX + 16], dstr[16], id[32], dlog[256];
+    snprintf(daemon, sizeof daemon, "%s/trishaked", b->bindir);
+    snprintf(dstr, sizeof dstr, "%u", b->o.domain);
+    snprintf(id, sizeof id, "bench-%d", k);
+    snprintf(dlog, sizeof dlog, "%s/daemon-%d.log", b->dir, k);
+    char *dargv[] = {daemon, "--domain", dstr, "--bench", id, "--table", "none", NULL};
+    if ((extra[n_extra] = tsb_spawn(dargv, dlog)) > 0) n_extra++;
+  }
   setenv("TSWEB_NODE_MODULES", b->o.node_modules, 1);
-  char *argv[] = {node, TSB_WEB_FPS_JS, b->url, secs, NULL};
+  char *argv[] = {node, TSB_WEB_FPS_JS, b->url, secs, nb, NULL};
   const pid_t pid = tsb_spawn(argv, log);
-  /* The run starts once the page shows bench-1 ("ready"). */
+  /* The run starts once the page shows every bench ("ready"). */
   int ready = 0;
   for (int k = 0; k < 600 && !ready && kill(pid, 0) == 0; k++)
     if (!(ready = log_has(log, "ready"))) sleep_s(0.05);
@@ -337,6 +360,7 @@ static int page_figures(bench *b) {
   snprintf(id, sizeof id, "bench-web-page-%ld", (long)getpid());
   const int run_ok = ready && paced_run(b, id, &p99, &cpu) == 0;
   const int st = tsb_reap(pid, 30);
+  for (int k = 0; k < n_extra; k++) tsb_stop(extra[k]);
   FILE *f = fopen(log, "r");
   char line[512];
   int found = 0;
@@ -347,7 +371,8 @@ static int page_figures(bench *b) {
     }
   if (f) fclose(f);
   if (run_ok) printf("pacing_error_us_p99_10khz_with_page: %.1f us\n", p99);
-  if (!run_ok || !found || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+  if (n_extra != b->o.benches - 1) fprintf(stderr, "bench-web: an extra daemon did not start\n");
+  if (!run_ok || n_extra != b->o.benches - 1 || !found || !WIFEXITED(st) || WEXITSTATUS(st) != 0) {
     fprintf(stderr, "bench-web: the page's figures failed (exit %d; its log %s)\n",
             WIFEXITED(st) ? WEXITSTATUS(st) : -1, log);
     return -1;

@@ -163,6 +163,7 @@ function onState(s) {
   push(b.plots.tau, x, s.tau_N.concat([force, force === null ? null : -force]));
   push(b.plots.pose, x, [1e3 * s.pose[1], 1e3 * s.pose[2], 1e3 * s.pose[0]]);
   push(b.plots.err, x, s.measured ? s.error_m.map((v) => 1e6 * v) : [null, null, null]);
+  b.states = (b.states || 0) + 1;
   b.dirty = true;
 }
 
@@ -265,6 +266,7 @@ window.trishake = {
   points: (id, plot = "rho") => (benches.has(id) ? benches.get(id).plots[plot].data[0].length : 0),
   frames: () => frames,
   benches: () => [...benches.keys()],
+  stateSeq: (id) => (benches.has(id) ? benches.get(id).states || 0 : 0),
 };
 
 follow();
