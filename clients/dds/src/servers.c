@@ -96,9 +96,11 @@ tsdc_outcome tsdc_wait_server(tsdc_session *s, double timeout_s, tsdc_server_inf
 bool tsdc_wait_feedback(tsdc_session *s, double timeout_s) {
   if (s->rd_feedback <= 0)
     return false;
-  /* No table's TableState writer after discovery's half second: no table
-   * on the domain, nothing to wait for. */
-  const double now = tsdc_now_s(), settle = now + 0.5, deadline = now + timeout_s;
+  /* No table's TableState writer after 2 s of discovery: no table on the
+   * domain, nothing to wait for. Half a second was too short for a loaded
+   * machine (a test suite two at a time): the table's first feedback block
+   * went before the match. */
+  const double now = tsdc_now_s(), settle = now + 2.0, deadline = now + timeout_s;
   while (!tsdc_matched(s->rd_feedback, false)) {
     const double t = tsdc_now_s();
     if (t > deadline || (t > settle && s->rd_table > 0 && !tsdc_matched(s->rd_table, false)))

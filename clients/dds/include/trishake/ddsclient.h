@@ -94,7 +94,7 @@ tsdc_outcome tsdc_wait_server(tsdc_session *s, double timeout_s, tsdc_server_inf
 /* Waits (at most timeout_s) until the session's FeedbackBlock reader
  * (TSDC_USE_FEEDBACK) has matched a writer: a table's feedback is volatile,
  * so what it sends before the match is lost to this reader. Gives up after
- * 0.5 s when no table's TableState writer has matched either (no table on
+ * 2 s when no table's TableState writer has matched either (no table on
  * the domain). Returns whether it matched. */
 bool tsdc_wait_feedback(tsdc_session *s, double timeout_s);
 
