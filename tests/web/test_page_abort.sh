@@ -6,13 +6,8 @@
 . "$(dirname "$0")/../dds/harness.sh"
 . "$(dirname "$0")/../dds/table.sh"
 . "$(dirname "$0")/web.sh"
-: "${TSWEB_NODE_MODULES:?}" "${TSWEB_SCREENSHOT:?}"
-[ -x /usr/bin/chromium ] || fail "no /usr/bin/chromium (tools/dev setup installs it)"
-DOMAIN=211
-# As test_page.sh: the browser at nice 10, half a second of lead, the fake
-# table. The aborted run is long: a browser on a loaded host is slow to click.
-TABLE=required start_daemon $DOMAIN --lead-time 0.5
-start_answering_table table
+# The aborted run is long: a browser on a loaded host is slow to click.
+start_page_bench 211
 page() { # MODE REQUEST_ID DURATION_S
   TSWEB_REQUEST=$2 TSWEB_TABLE_PID=$TPID TSWEB_NODE_MODULES=$TSWEB_NODE_MODULES \
   TSWEB_SUBMIT="timeout 60 $BIN/trishake submit --domain $DOMAIN --mode run --profile paper-1 --duration $3 --request-id $2 --out $WORK/$2.csv" \

@@ -28,3 +28,15 @@ stop_web() {
   wait "$WEB_PID"; rc=$?
   [ $rc = 0 ] || fail "trishake-web after SIGTERM: exit $rc"
 }
+
+# start_page_bench DOMAIN: what a browser test needs, a daemon on DOMAIN and
+# its table on bench-1. The page is tested, not the pacing: the browser runs
+# at nice 10 (in a lab it is on another machine), the daemon with half a
+# second of lead, and the table is the fake one (the virtual table's plant,
+# ASan-built beside a browser on 2 cores, fell behind: UNDERRUN).
+start_page_bench() {
+  : "${TSWEB_NODE_MODULES:?}" "${TSWEB_SCREENSHOT:?}"
+  [ -x /usr/bin/chromium ] || fail "no /usr/bin/chromium (tools/dev setup installs it)"
+  TABLE=required start_daemon "$1" --lead-time 0.5
+  start_answering_table table
+}
