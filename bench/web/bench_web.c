@@ -226,6 +226,15 @@ static void monitor_record(monitor *m, int on) {
   pthread_mutex_unlock(&m->lock);
 }
 
+/* Every block of the runs of one side (with or without clients), from the
+ * daemon's debug lines: its lateness as the pacing line counts it, and the
+ * parts of it (the wake-up, the model, the two writes). */
+enum { B_LATE, B_WOKE, B_COMPUTED, B_WRITTEN, B_N };
+typedef struct blocks {
+  double *v[B_N]; /* us, indexed by B_* */
+  size_t n, cap;
+} blocks;
+
 typedef struct bench {
   opts o;
   char dir[64], daemon_log[128], web_log[128], url[400], bindir[PATH_MAX];
@@ -235,11 +244,56 @@ typedef struct bench {
   double *page_delays;
   size_t n_page_delays;
   double cpu_with[20], cpu_without[20], pacing_with[20], pacing_without[20];
+  blocks with, without;
 } bench;
+
+static int blocks_add(blocks *s, double woke, double computed, double written) {
+  if (s->n == s->cap) {
+    const size_t cap = s->cap ? 2 * s->cap : 4096;
+    for (int i = 0; i < B_N; i++) {
+      double *v = realloc(s->v[i], cap * sizeof *v);
+      if (!v) return -1;
+      s->v[i] = v;
+    }
+    s->cap = cap;
+  }
+  const double late = woke + computed + written;
+  s->v[B_LATE][s->n] = late > 0 ? late : 0; /* as tsd_pacing_add: early is on time */
+  s->v[B_WOKE][s->n] = woke;
+  s->v[B_COMPUTED][s->n] = computed;
+  s->v[B_WRITTEN][s->n++] = written;
+  return 0;
+}
+
+/* The blocks of run `id` from the daemon's log (it runs at debug: one line
+ * a block). Returns how many, -1 on failure. */
+static long blocks_of(const char *log_path, const char *id, blocks *s) {
+  char key[160];
+  snprintf(key, sizeof key, " %s block ", id);
+  FILE *f = fopen(log_path, "r");
+  if (!f) return -1;
+  char line[1024];
+  long n = 0;
+  while (fgets(line, sizeof line, f)) {
+    const char *at = strstr(line, key), *w = at ? strstr(at, ": woke ") : NULL;
+    double a, c, x;
+    if (w && sscanf(w, ": woke %lf us, computed %lf us, written %lf us", &a, &c, &x) == 3) {
+      if (blocks_add(s, a, c, x) < 0) n = -1;
+      if (n >= 0) n++;
+    }
+  }
+  fclose(f);
+  return n;
+}
+
+static void blocks_free(blocks *s) {
+  for (int i = 0; i < B_N; i++) free(s->v[i]);
+}
 
 /* One 10 kHz paper-1 run of the bench's duration, id `id`; its pacing p99
  * and the gateway's CPU over it (% of one core). Returns 0, -1 on failure. */
-static int paced_run(bench *b, const char *id, double *pacing_p99, double *cpu_pct) {
+static int paced_run(bench *b, const char *id, double *pacing_p99, double *cpu_pct,
+                     blocks *pool) {
   char err[512];
   tsc_profile_args pa;
   tsc_profile_view v;
@@ -269,6 +323,10 @@ static int paced_run(bench *b, const char *id, double *pacing_p99, double *cpu_p
     fprintf(stderr, "bench-web: no pacing line for %s in %s\n", id, b->daemon_log);
     return -1;
   }
+  if (pool && blocks_of(b->daemon_log, id, pool) <= 0) {
+    fprintf(stderr, "bench-web: no block lines for %s in %s\n", id, b->daemon_log);
+    return -1;
+  }
   return 0;
 }
 
@@ -287,7 +345,7 @@ static int run_with_clients(bench *b, const char *id, double *pacing_p99, double
   } else {
     tsb_sse_record(p, true);
     monitor_record(&b->mon, 1);
-    rc = paced_run(b, id, pacing_p99, cpu_pct);
+    rc = paced_run(b, id, pacing_p99, cpu_pct, &b->with);
     monitor_record(&b->mon, 0);
     tsb_sse_record(p, false);
     if (tsb_sse_take_delays(p, &b->page_delays, &b->n_page_delays) != 0) rc = -1;
@@ -358,7 +416,7 @@ static int page_figures(bench *b) {
   double p99 = NAN, cpu = NAN;
   char id[64];
   snprintf(id, sizeof id, "bench-web-page-%ld", (long)getpid());
-  const int run_ok = ready && paced_run(b, id, &p99, &cpu) == 0;
+  const int run_ok = ready && paced_run(b, id, &p99, &cpu, NULL) == 0;
   const int st = tsb_reap(pid, 30);
   for (int k = 0; k < n_extra; k++) tsb_stop(extra[k]);
   FILE *f = fopen(log, "r");
@@ -402,7 +460,8 @@ static int measure(bench *b) {
   for (int k = 0; k < b->o.repeat; k++) {
     char id[64];
     snprintf(id, sizeof id, "bench-web-without-%d-%ld", k, (long)getpid());
-    int ok = paced_run(b, id, &b->pacing_without[r], &b->cpu_without[r]) == 0;
+    const size_t n_without = b->without.n, n_with = b->with.n;
+    int ok = paced_run(b, id, &b->pacing_without[r], &b->cpu_without[r], &b->without) == 0;
     if (ok)
       printf("run %d without clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
              b->pacing_without[r], b->cpu_without[r]);
@@ -411,8 +470,10 @@ static int measure(bench *b) {
     if (ok)
       printf("run %d with %d clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
              n, b->pacing_with[r], b->cpu_with[r]);
-    else
+    else {
       printf("run %d: failed (said why on stderr), left out\n", k);
+      b->without.n = n_without, b->with.n = n_with;
+    }
     fflush(stdout);
     r += ok;
     failed += !ok;
@@ -440,6 +501,24 @@ static int measure(bench *b) {
   printf("pacing_error_us_p99_10khz_without_clients: %.1f us (median of %d)\n", pwo, r);
   printf("pacing_error_us_p99_10khz_with_clients: %.1f us (median of %d, %d clients)\n", pw, r, n);
   printf("pacing_with_over_without: %.3f (goal <= 1.10)\n", pw / pwo);
+  /* One run's p99 is its 15th-worst block of 1500, and on a shared VM
+   * that moves several-fold from run to run with no client at all: the
+   * blocks of all runs of a side, pooled, judge the clients' effect with
+   * R times the samples. */
+  const size_t bw = b->with.n, bwo = b->without.n;
+  const double qw = percentile(b->with.v[B_LATE], bw, 0.99),
+               qwo = percentile(b->without.v[B_LATE], bwo, 0.99);
+  printf("pacing_error_us_p99_10khz_pooled_without: %.1f us (%zu blocks of %d runs)\n", qwo, bwo, r);
+  printf("pacing_error_us_p99_10khz_pooled_with: %.1f us (%zu blocks of %d runs)\n", qw, bw, r);
+  printf("pacing_pooled_with_over_without: %.3f (goal <= 1.10)\n", qw / qwo);
+  /* Where the lateness is: the wake-up (the scheduler), the model, the writes. */
+  const blocks *side[2] = {&b->without, &b->with};
+  for (int i = 0; i < 2; i++) {
+    blocks *s = (blocks *)side[i];
+    printf("pacing_split_us_p99_%s: woke %.1f, computed %.1f, written %.1f us\n",
+           i ? "with" : "without", percentile(s->v[B_WOKE], s->n, 0.99),
+           percentile(s->v[B_COMPUTED], s->n, 0.99), percentile(s->v[B_WRITTEN], s->n, 0.99));
+  }
   fflush(stdout);
   const int page = b->o.page ? page_figures(b) : 0;
   if (failed) fprintf(stderr, "bench-web: %d of %d pairs of runs failed\n", failed, b->o.repeat);
@@ -461,7 +540,8 @@ static int start(bench *b) {
   snprintf(daemon, sizeof daemon, "%s/trishaked", b->bindir);
   snprintf(web, sizeof web, "%s/trishake-web", b->bindir);
   snprintf(dstr, sizeof dstr, "%u", b->o.domain);
-  char *dargv[] = {daemon, "--domain", dstr, "--table", "none", NULL};
+  /* At debug: a line a block, the pooled figures' source. */
+  char *dargv[] = {daemon, "--domain", dstr, "--table", "none", "--log-level", "debug", NULL};
   char *wargv[] = {web, "--domain", dstr, "--listen", "127.0.0.1:0", NULL};
   b->daemon = tsb_spawn(dargv, b->daemon_log);
   b->web = tsb_spawn(wargv, b->web_log);
@@ -508,6 +588,8 @@ int main(int argc, char **argv) {
   tsb_stop(b.daemon);
   free(b.page_delays);
   free(b.mon.delays);
+  blocks_free(&b.with);
+  blocks_free(&b.without);
   if (status != 0 || getenv("BENCH_KEEP")) {
     fprintf(stderr, "bench-web: logs kept in %s\n", b.dir);
   } else if (b.dir[0]) {
