@@ -69,7 +69,7 @@ static dds_entity_t make_writer(tsdc_session *s, tsw_topic t) {
                     ? " (the permissions of --secure do not grant it)"                             \
                     : "");                                                                         \
       tsdc_session_close(s);                                                                      \
-      return -1;                                                                                  \
+      return rc_ == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY ? TSDC_DENIED : -1;                       \
     }                                                                                             \
   } while (0)
 

@@ -60,11 +60,11 @@ static control *control_of(tsweb_aborter *a, const char *bench, tsweb_abort_answ
     return NULL;
   }
   char err[1200]; /* with the bench and the hint, within ans->err */
-  if (tsdc_session_open(&c->s, a->domain, bench, "web", TSDC_USE_CONTROL,
-                        a->secure[0] ? a->secure : NULL, err, sizeof err) < 0) {
+  const int rc = tsdc_session_open(&c->s, a->domain, bench, "web", TSDC_USE_CONTROL,
+                                   a->secure[0] ? a->secure : NULL, err, sizeof err);
+  if (rc < 0) {
     free(c);
-    /* The library's words for a writer the permissions refuse. */
-    const bool denied = strstr(err, "do not grant it") != NULL;
+    const bool denied = rc == TSDC_DENIED;
     snprintf(ans->err, sizeof ans->err, "bench \"%s\": %s%s", bench, err,
              denied ? ": this identity may not publish trishake_Control in the bench's "
                       "partition (an operator's may)"

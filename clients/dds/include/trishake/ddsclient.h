@@ -51,10 +51,15 @@ typedef struct tsdc_session {
   double info_rate_hz;    /* its server's monitor_rate_hz, once known */
 } tsdc_session;
 
+/* tsdc_session_open's refusal: the permissions of --secure do not grant a
+ * writer or reader the session needs (a monitor's identity asked to abort). */
+enum { TSDC_DENIED = -2 };
+
 /* Opens a session on `domain` for bench `bench_id`; `client_kind` names the
  * client in its client_name ("submit" -> "trishake-submit@host:pid");
  * `secure_dir` (NULL or "": none) holds DDS Security credentials (README.md,
- * "Security"). Returns 0 or -1 with err. */
+ * "Security"). Returns 0, TSDC_DENIED with err, or -1 with err (any other
+ * failure). */
 int tsdc_session_open(tsdc_session *s, uint32_t domain, const char *bench_id,
                       const char *client_kind, unsigned use, const char *secure_dir, char *err,
                       size_t err_size);
