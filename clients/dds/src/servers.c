@@ -54,18 +54,55 @@ static void add_bench(void *ctx, const tsdc_server_info *info) {
   if (len < 200) snprintf(list + len, 256 - len, "%s%s", len ? ", " : "", info->bench_id);
 }
 
+/* The other participants DDS discovered on the session's domain, -1 when
+ * the built-in topic cannot be read. */
+static int participants_seen(tsdc_session *s) {
+  dds_guid_t self;
+  if (dds_get_guid(s->pp, &self) < 0) return -1;
+  const dds_entity_t rd = dds_create_reader(s->pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, NULL, NULL);
+  if (rd < 0) return -1;
+  enum { N = 64 };
+  int seen = 0;
+  for (int round = 0; round < 64; round++) { /* bounded: 4096 participants */
+    void *samples[N] = {NULL};
+    dds_sample_info_t infos[N];
+    const dds_return_t n = dds_take(rd, samples, infos, N, N);
+    if (n <= 0) break;
+    for (dds_return_t i = 0; i < n; i++) {
+      const dds_builtintopic_participant_t *p = samples[i];
+      if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE &&
+          memcmp(&p->key, &self, sizeof self) != 0)
+        seen++;
+    }
+    (void)dds_return_loan(rd, samples, n);
+  }
+  (void)dds_delete(rd);
+  return seen;
+}
+
 void tsdc_discovery_hint(tsdc_session *s, char *buf, size_t size) {
   char others[256] = "";
   if (s->rd_info) scan(s, NULL, add_bench, others, NULL);
+  /* How far discovery got: no participant (no network between them, or
+   * announcements lost), participants but no ServerInfo writer matched
+   * (endpoint discovery), or a matched writer whose description never
+   * came (its delivery). */
+  char how_far[160] = "";
+  dds_subscription_matched_status_t m;
+  const int pps = participants_seen(s);
+  if (pps >= 0 && s->rd_info > 0 && dds_get_subscription_matched_status(s->rd_info, &m) == 0)
+    snprintf(how_far, sizeof how_far,
+             "; DDS discovered %d other participant%s there and matched %u ServerInfo writer%s",
+             pps, pps == 1 ? "" : "s", (unsigned)m.current_count, m.current_count == 1 ? "" : "s");
   dds_domainid_t domain = 0;
   (void)dds_get_domainid(s->pp, &domain);
   const char *uri = getenv("CYCLONEDDS_URI");
   snprintf(buf, size,
-           "on domain %u (benches seen there: %s); CYCLONEDDS_URI %s%s; the daemon and this "
+           "on domain %u (benches seen there: %s)%s; CYCLONEDDS_URI %s%s; the daemon and this "
            "client need the same --domain and Cyclone DDS configuration and a network between "
            "them (one host: both with CYCLONEDDS_URI=file://.../cyclonedds-loopback.xml, "
            "server/README.md)",
-           (unsigned)domain, others[0] ? others : "none", uri && uri[0] ? "is " : "is unset",
+           (unsigned)domain, others[0] ? others : "none", how_far, uri && uri[0] ? "is " : "is unset",
            uri && uri[0] ? uri : " (Cyclone's default: multicast on one interface it picks)");
 }
 
