@@ -5,8 +5,11 @@
 # tree as in an installation.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd)
-add_executable(trishake-web src/main.c src/lab.c src/http.c src/abort.c src/api_abort.c)
-target_link_libraries(trishake-web PRIVATE trishake_ddsclient PkgConfig::MHD)
+# libcurl: its URL parser judges the Host header (src/host.h)
+pkg_check_modules(CURL REQUIRED IMPORTED_TARGET libcurl)
+add_executable(trishake-web src/main.c src/lab.c src/http.c src/host.c src/abort.c
+  src/api_abort.c)
+target_link_libraries(trishake-web PRIVATE trishake_ddsclient PkgConfig::MHD PkgConfig::CURL)
 target_compile_definitions(trishake-web PRIVATE TRISHAKE_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)
 install(TARGETS trishake-web RUNTIME DESTINATION bin)
 

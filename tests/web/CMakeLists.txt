@@ -1,6 +1,11 @@
 # trishake-web: its command line, its JSON against trishake status, bad
 # requests, aborts, and the page in headless chromium (playwright-core from npm).
 tsk_add_shell_tests(web NAMES usage api abort)
+# The Host guard alone (DNS rebinding), on the gateway's own source.
+pkg_check_modules(TSWEB_TEST_CURL REQUIRED IMPORTED_TARGET libcurl)
+tsk_add_unit_test(web_host test_host.c PkgConfig::TSWEB_TEST_CURL)
+target_sources(web_host PRIVATE ${PROJECT_SOURCE_DIR}/clients/web/src/host.c)
+target_include_directories(web_host PRIVATE ${PROJECT_SOURCE_DIR}/clients/web/src)
 tsk_add_shell_tests(web SERIAL TIMEOUT 150 NAMES page ENV
   "TSWEB_NODE_MODULES=${PROJECT_SOURCE_DIR}/clients/web/node_modules"
   "TSWEB_SCREENSHOT=${CMAKE_BINARY_DIR}/web-monitor.png")

@@ -96,6 +96,35 @@ for path, method, want in [("/nope", "GET", 404), ("/api/requests", "GET", 400),
 print("ok bad paths and methods: 404, 400, 405 with a JSON error")
 
 
+def get_as(path, host_header):
+    req = urllib.request.Request(url.rstrip("/") + path, headers={"Host": host_header})
+    try:
+        with urllib.request.urlopen(req, timeout=5.0) as r:
+            return r.status, r.read()
+    except urllib.error.HTTPError as e:
+        return e.code, e.read()
+
+
+# DNS rebinding: a page under a name the gateway does not know is refused
+# (the gateway runs with --allow-host bench-pc.lab); IP addresses,
+# localhost and the allowed name work; a Host that names no host is 400.
+for name, want in [(f"evil.example:{port}", 403), ("evil.example", 403),
+                   (f"localhost.evil.example:{port}", 403), (f"127.0.0.1.evil.example:{port}", 403),
+                   (f"bench-pc.lab.evil.example:{port}", 403),
+                   (f"evil@127.0.0.1:{port}", 400), (f"127.0.0.1:{port}/x", 400), ("[::1", 400),
+                   (f"127.0.0.1:{port}", 200), (f"[::1]:{port}", 200), (f"localhost:{port}", 200),
+                   (f"LocalHost:{port}", 200), (f"ui.localhost:{port}", 200),
+                   (f"bench-pc.lab:{port}", 200), (f"BENCH-PC.lab:{port}", 200)]:
+    for path in ["/api/benches", "/"]:
+        code, body = get_as(path, name)
+        if code != want:
+            fail(f"GET {path} with Host {name}: {code}, expected {want}: {body[:200]!r}")
+        if want == 403 and b"--allow-host" not in body:
+            fail(f"Host {name}: 403 without naming --allow-host: {body[:200]!r}")
+print("ok the Host guard: other names 403, malformed 400; IP addresses, localhost and "
+      "--allow-host bench-pc.lab answered")
+
+
 def raw(data, timeout=5.0):
     s = socket.create_connection((host, port), timeout=timeout)
     s.sendall(data)
@@ -114,7 +143,7 @@ def raw(data, timeout=5.0):
     return out
 
 
-huge = b"GET /api/requests?bench=" + b"x" * 200_000 + b" HTTP/1.1\r\nHost: t\r\n\r\n"
+huge = b"GET /api/requests?bench=" + b"x" * 200_000 + b" HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"
 try:
     answer = raw(huge)
 except (BrokenPipeError, ConnectionResetError):
@@ -144,7 +173,7 @@ held = []
 for i in range(300):
     s = socket.create_connection((host, port), timeout=5)
     if i % 2:
-        s.sendall(b"GET /api/benches HTTP/1.1\r\nHost: t\r\nX-Slow: ")  # never finished
+        s.sendall(b"GET /api/benches HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ")  # never finished
     held.append(s)
 t0 = time.monotonic()
 code, _, _ = get("/api/benches", timeout=10)

@@ -46,10 +46,9 @@ int main(int argc, char **argv) {
     /* the last stretch, from the last state to the stream's end, is a gap too */
     double g = s->max_gap_s, tail = s->ended_s - s->last_state_s;
     if (tail > g) g = tail;
-    /* Ended by the server: cleanly, or cut short of the chunked body's
-     * last chunk (the gateway's libmicrohttpd stopping closes the
-     * connection without it). */
-    const int ended = s->curl_result == CURLE_OK || s->curl_result == CURLE_PARTIAL_FILE;
+    /* Ended by the server, cleanly: the chunked body's last chunk came
+     * (the gateway lets its streams end before it stops). */
+    const int ended = s->curl_result == CURLE_OK;
     const int ok = s->http_code == 200 && ended && !s->stopped && s->states > 0 &&
                    !s->malformed && s->resyncs == 0 && 1e3 * g <= gap_ms;
     printf("client %d: %s http %ld, %llu states, %llu events, %llu resyncs, max gap %.1f ms, "

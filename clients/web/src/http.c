@@ -4,6 +4,7 @@
 #include "http.h"
 
 #include "api_abort.h"
+#include "host.h"
 
 #include <arpa/inet.h>
 #include <errno.h>
@@ -11,12 +12,14 @@
 #include <jansson.h>
 #include <microhttpd.h>
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <netdb.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 struct tsweb_http {
@@ -25,6 +28,9 @@ struct tsweb_http {
   tsweb_aborter *aborter; /* NULL: read-only */
   int assets_fd; /* the assets directory, opened once */
   uint16_t port;
+  const char *const *allow_hosts; /* --allow-host, the caller's */
+  size_t n_allow_hosts;
+  atomic_int streams; /* open, not yet ended: stopping lets them end */
 };
 
 /* The files the page needs, and nothing else of the directory. */
@@ -83,6 +89,7 @@ static enum MHD_Result send_asset(tsweb_http *h, struct MHD_Connection *c, const
 
 /* One stream reader: the event being sent and where it stands. */
 typedef struct stream {
+  tsweb_http *h;
   tsweb_lab *lab;
   uint64_t next;
   char *text;
@@ -92,6 +99,7 @@ typedef struct stream {
 
 static void stream_free(void *cls) {
   stream *s = cls;
+  if (s->h) atomic_fetch_sub(&s->h->streams, 1);
   free(s->text);
   free(s);
 }
@@ -134,6 +142,8 @@ static enum MHD_Result send_stream(tsweb_http *h, struct MHD_Connection *c) {
     stream_free(s);
     return MHD_NO;
   }
+  s->h = h; /* counted from here: the response owns s and frees it */
+  atomic_fetch_add(&h->streams, 1);
   MHD_add_response_header(r, MHD_HTTP_HEADER_CONTENT_TYPE, "text/event-stream");
   MHD_add_response_header(r, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
   const enum MHD_Result rc = MHD_queue_response(c, MHD_HTTP_OK, r);
@@ -168,6 +178,18 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
   /* The first call is for the headers alone: a body, if any, follows. An
    * abort's body is kept (bounded), any other read and ignored. */
   if (*req_cls == NULL) {
+    const char *host = MHD_lookup_connection_value(c, MHD_HEADER_KIND, MHD_HTTP_HEADER_HOST);
+    switch (tsweb_host_check(host, h->allow_hosts, h->n_allow_hosts)) {
+    case TSWEB_HOST_OK:
+      break;
+    case TSWEB_HOST_UNKNOWN:
+      return send_error(c, MHD_HTTP_FORBIDDEN,
+                        "this gateway answers to its IP addresses, localhost and the names of "
+                        "--allow-host only (a page under another name may be a DNS rebinding "
+                        "attack)");
+    case TSWEB_HOST_MALFORMED:
+      return send_error(c, MHD_HTTP_BAD_REQUEST, "a Host header that names no host");
+    }
     if (h->aborter && is_abort(method, url) && too_long(c))
       return send_error(c, MHD_HTTP_CONTENT_TOO_LARGE, TSWEB_POST_TOO_BIG);
     tsweb_post *p = h->aborter && is_abort(method, url) ? calloc(1, sizeof *p) : NULL;
@@ -240,6 +262,7 @@ static void log_mhd(void *cls, const char *fmt, va_list ap) {
 }
 
 tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets_dir,
+                             const char *const *allow_hosts, size_t n_allow_hosts,
                              tsweb_lab *lab, tsweb_aborter *aborter, char *err,
                              size_t err_size) {
   struct addrinfo hints = {.ai_family = AF_UNSPEC, .ai_socktype = SOCK_STREAM,
@@ -261,6 +284,8 @@ tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets
   }
   h->lab = lab;
   h->aborter = aborter;
+  h->allow_hosts = allow_hosts;
+  h->n_allow_hosts = n_allow_hosts;
   h->assets_fd = open(assets_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (h->assets_fd < 0) {
     snprintf(err, err_size, "the page's files: %s: %s", assets_dir, strerror(errno));
@@ -296,6 +321,12 @@ uint16_t tsweb_http_port(const tsweb_http *h) { return h->port; }
 
 void tsweb_http_stop(tsweb_http *h) {
   if (!h) return;
+  /* The lab is closed: each stream's thread sends its body's last chunk
+   * and ends. Stopping the library at once would cut them short of it. */
+  for (int i = 0; i < 100 && atomic_load(&h->streams) > 0; i++) {
+    const struct timespec step = {0, 10 * 1000 * 1000};
+    nanosleep(&step, NULL);
+  }
   MHD_stop_daemon(h->d);
   close(h->assets_fd);
   free(h);

@@ -18,14 +18,18 @@ typedef struct tsweb_http tsweb_http;
 /* Serves on host:port (port 0: one the kernel picks) the files of
  * assets_dir (index.html, app.js, style.css, uPlot.iife.min.js,
  * uPlot.min.css), the lab, /api/config and POST /api/abort (403 when
- * aborter is NULL: read-only). NULL with err on failure. */
+ * aborter is NULL: read-only), to requests whose Host is an IP address,
+ * localhost or one of allow_hosts (kept, not copied: host.h); others get
+ * 403. NULL with err on failure. */
 tsweb_http *tsweb_http_start(const char *host, uint16_t port, const char *assets_dir,
+                             const char *const *allow_hosts, size_t n_allow_hosts,
                              tsweb_lab *lab, tsweb_aborter *aborter, char *err,
                              size_t err_size);
 /* The port it listens on. */
 uint16_t tsweb_http_port(const tsweb_http *h);
-/* Stops it: its connections are closed and their threads joined (close
- * the lab first, so that the streams end; stop the aborter after). */
+/* Stops it: the streams end (close the lab first; each gets up to 1 s to
+ * send its last chunk), its connections are closed and their threads
+ * joined (stop the aborter after). */
 void tsweb_http_stop(tsweb_http *h);
 
 /* Limits: connections at once, idle seconds before one is closed, memory

@@ -24,7 +24,7 @@
 
 static const char help[] =
     "usage: trishake-web [--domain N] [--listen ADDR:PORT] [--history N] [--secure DIR]\n"
-    "                    [--assets DIR] [--allow-abort]\n"
+    "                    [--assets DIR] [--allow-abort] [--allow-host NAME]...\n"
     "\n"
     "Follows every trishake bench on the DDS domain, read-only (it never writes to\n"
     "the domain unless --allow-abort), and serves a page for the lab: a card per bench with its robot and\n"
@@ -55,6 +55,10 @@ static const char help[] =
     "  --secure DIR      join with the DDS Security identity in DIR (README.md,\n"
     "                    \"Security\")\n"
     "  --assets DIR      the page's files (default: share/trishake/web beside bin/)\n"
+    "  --allow-host NAME  a host name the page may be opened under (repeat for more;\n"
+    "                    up to 16): requests under any other name get 403, lest a\n"
+    "                    site re-point its own name at this address (DNS\n"
+    "                    rebinding). IP addresses and localhost always work\n"
     "  --allow-abort     the page gets an abort button (with a confirmation) on\n"
     "                    running and queued requests: anyone who reaches the page\n"
     "                    may abort. With --secure the identity must be allowed to\n"
@@ -192,6 +196,7 @@ int main(int argc, char **argv) {
     OPT_SECURE,
     OPT_ASSETS,
     OPT_ALLOW_ABORT,
+    OPT_ALLOW_HOST,
     OPT_VERSION
   };
   static const struct option longopts[] = {
@@ -201,6 +206,7 @@ int main(int argc, char **argv) {
       {"secure", required_argument, NULL, OPT_SECURE},
       {"assets", required_argument, NULL, OPT_ASSETS},
       {"allow-abort", no_argument, NULL, OPT_ALLOW_ABORT},
+      {"allow-host", required_argument, NULL, OPT_ALLOW_HOST},
       {"version", no_argument, NULL, OPT_VERSION},
       {"help", no_argument, NULL, 'h'},
       {NULL, 0, NULL, 0},
@@ -210,6 +216,9 @@ int main(int argc, char **argv) {
   uint16_t port = 8080;
   const char *secure = NULL;
   bool allow_abort = false;
+  enum { ALLOW_HOSTS_MAX = 16 };
+  const char *allow_hosts[ALLOW_HOSTS_MAX];
+  size_t n_allow_hosts = 0;
   opterr = 0;
   int c;
   while ((c = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
@@ -251,6 +260,15 @@ int main(int argc, char **argv) {
     case OPT_ALLOW_ABORT:
       allow_abort = true;
       break;
+    case OPT_ALLOW_HOST:
+      if (!optarg[0] || strpbrk(optarg, ":/@[] ") || n_allow_hosts == ALLOW_HOSTS_MAX) {
+        fprintf(stderr, "trishake-web: --allow-host: %s: %s\n", optarg,
+                n_allow_hosts == ALLOW_HOSTS_MAX ? "at most 16 names"
+                                                 : "needs a host name alone (no port, no URL)");
+        return 2;
+      }
+      allow_hosts[n_allow_hosts++] = optarg;
+      break;
     case ':':
       fprintf(stderr, "trishake-web: %s needs a value (--help)\n", argv[optind - 1]);
       return 2;
@@ -291,7 +309,8 @@ int main(int argc, char **argv) {
     tsweb_lab_free(lab);
     return 1;
   }
-  tsweb_http *h = tsweb_http_start(host, port, assets, lab, ab, err, sizeof err);
+  tsweb_http *h = tsweb_http_start(host, port, assets, allow_hosts, n_allow_hosts, lab, ab,
+                                   err, sizeof err);
   if (!h) {
     fprintf(stderr, "trishake-web: %s\n", err);
     tsweb_aborter_stop(ab);
