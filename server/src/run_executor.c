@@ -576,6 +576,7 @@ static void run_one(tsd_server *srv, tsd_request *r) {
 
 void *tsd_run_thread_main(void *arg) {
   tsd_server *srv = arg;
+  tsd_thread_role(srv, TSD_ROLE_RUN);
   pthread_mutex_lock(&srv->lock);
   while (!srv->stopping) {
     tsd_request *r = tsd_queue_pop(&srv->run_q);
