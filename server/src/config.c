@@ -43,6 +43,11 @@ static int parse_table(const char *name) {
                                        : -1;
 }
 
+/* "on" / "off" -> 1 / 0; -1 for anything else. */
+static int parse_on_off(const char *name) {
+  return strcmp(name, "on") == 0 ? 1 : strcmp(name, "off") == 0 ? 0 : -1;
+}
+
 /* One table drives the JSON keys, the flags and the range checks. */
 typedef struct setting {
   const char *key;  /* JSON key */
@@ -64,6 +69,7 @@ static const choice choices[] = {
     {"client_lost_policy", parse_client_lost, "abort or continue"},
     {"log_level", tsd_log_parse_level, "error, warn, info or debug"},
     {"table", parse_table, "required or none"},
+    {"realtime", parse_on_off, "on or off"},
 };
 
 static const choice *choice_of(const setting *s) {
@@ -131,6 +137,9 @@ static const setting settings[] = {
      "\"\" = off (default off)"},
     {"log_level", "--log-level", K_CHOICE, OFF(log_level), 0, 0,
      "error, warn, info or debug (default info)"},
+    {"realtime", "--realtime", K_CHOICE, OFF(realtime), 0, 0,
+     "on: the run thread at SCHED_FIFO where allowed, ahead of every ordinary process, so "
+     "that other work on the machine does not delay its blocks (default off)"},
 };
 enum { NSETTINGS = sizeof settings / sizeof settings[0] };
 

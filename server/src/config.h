@@ -52,6 +52,7 @@ typedef struct tsd_config {
   double table_wait_s;      /* a run waits this long for a ready table */
   char state_dir[512];      /* "" = no journal; else where accepted requests are recorded */
   int log_level;            /* tsd_level */
+  int realtime;             /* 1: the run thread at SCHED_FIFO where allowed (threads.h) */
   tsk_robot robot;          /* robot file + limit overrides, validated */
 } tsd_config;
 

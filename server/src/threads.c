@@ -4,6 +4,8 @@
 #include "life_set.h"
 
 #include <errno.h>
+#include <pthread.h>
+#include <sched.h>
 #include <stdlib.h>
 #include <math.h>
 #include <string.h>
@@ -14,6 +16,20 @@
 void tsd_thread_role(tsd_server *srv, tsd_role role) {
   /* On Linux, PRIO_PROCESS with a thread id sets that thread's nice. */
   const pid_t tid = (pid_t)syscall(SYS_gettid);
+  if (role == TSD_ROLE_RUN && srv->cfg.realtime) {
+    /* Below the table's executor (50): on one machine, the table first. */
+    const struct sched_param sp = {.sched_priority = TSD_RUN_RT_PRIORITY};
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (rc == 0) {
+      tsd_logf(&srv->log, TSD_INFO, "run thread at SCHED_FIFO %d (--realtime on)",
+               TSD_RUN_RT_PRIORITY);
+      return;
+    }
+    tsd_logf(&srv->log, TSD_WARN,
+             "--realtime on: no real-time priority for the run thread (%s): it keeps an "
+             "ordinary one, and other work on this machine can delay its blocks",
+             strerror(rc));
+  }
   if (role != TSD_ROLE_BATCH) {
     /* Beside Cyclone's liveliness threads where allowed; elsewhere the
      * daemon's own nice, still above its batch threads. */

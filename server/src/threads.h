@@ -20,6 +20,11 @@ typedef enum tsd_role {
  * also raised above its nice, with Cyclone's threads, so that other
  * processes' work does not delay them either. */
 enum { TSD_BATCH_NICE = 5 };
+/* With --realtime on, the run thread takes SCHED_FIFO at this priority
+ * instead (where the daemon may: root, CAP_SYS_NICE or RLIMIT_RTPRIO), so
+ * that no ordinary process on the machine delays a block; it sleeps
+ * between blocks, so it takes a few per cent of a core. */
+enum { TSD_RUN_RT_PRIORITY = 40 };
 void tsd_thread_role(tsd_server *srv, tsd_role role);
 
 /* The heartbeat reports each wake-up's lateness; tsd_lateness_recent_s is

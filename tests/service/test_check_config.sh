@@ -54,6 +54,12 @@ check 2 "$WORK/table-bad.json: table: must be required or none" --check-config "
 printf '{"table_wait_s": 0}\n' >"$WORK/table-wait.json"
 check 2 "$WORK/table-wait.json: table_wait_s: must be in \[0.1, 600\]" --check-config "$WORK/table-wait.json"
 check 2 "\-\-table: must be required or none" --check-config "$WORK/good.json" --table off
+# The run thread's real-time priority: on or off.
+printf '{"realtime": "on"}\n' >"$WORK/rt-on.json"
+check 0 "is ok" --check-config "$WORK/rt-on.json"
+printf '{"realtime": true}\n' >"$WORK/rt-bool.json"
+check 2 "$WORK/rt-bool.json: realtime: " --check-config "$WORK/rt-bool.json"
+check 2 "\-\-realtime: must be on or off" --check-config "$WORK/good.json" --realtime yes
 
 # A robot file "{}" is the paper robot's, field for field: said, every one
 # named (the first and the last here), so that it cannot pass for a robot of
