@@ -8,6 +8,7 @@ W=$BIN/trishake-web
 grep -q '^usage: trishake-web ' "$WORK/help" || fail "--help: no usage line"
 grep -q -- '--listen ADDR:PORT' "$WORK/help" || fail "--help: no --listen"
 grep -q -- '--allow-abort' "$WORK/help" || fail "--help: no --allow-abort"
+grep -q -- '--allow-host NAME' "$WORK/help" || fail "--help: no --allow-host"
 grep -q -- 'POST /api/abort' "$WORK/help" || fail "--help: no POST /api/abort"
 "$W" --version | grep -q '^trishake-web [0-9]' || fail "--version"
 bad() {
@@ -26,6 +27,11 @@ bad '--domain: 300' --domain 300
 bad 'unknown option --frobnicate' --frobnicate
 bad '--domain needs a value' --domain
 bad 'unexpected argument "extra"' extra
+bad '--allow-host: bench-pc:8080: needs a host name alone' --allow-host bench-pc:8080
+bad '--allow-host: http://x/: needs a host name alone' --allow-host http://x/
+bad '--allow-host: : needs a host name alone' --allow-host ''
+set -- ; for i in $(seq 17); do set -- "$@" --allow-host "h$i"; done
+bad '--allow-host: h17: at most 16 names' "$@"
 "$W" --listen 999.1.2.3:8080 --domain 190 >"$WORK/out" 2>"$WORK/err"
 rc=$?
 [ $rc = 1 ] || fail "a numeric address that is none: exit $rc, expected 1"
