@@ -7,7 +7,7 @@
  * timed test.
  *
  *   bench-web [--duration S] [--clients N] [--repeat N] [--benches N]
- *             [--domain D] [--node-modules DIR] [--no-page]
+ *             [--domain D] [--node-modules DIR] [--no-page] [--realtime]
  */
 #include <errno.h>
 #include <pthread.h>
@@ -27,7 +27,7 @@
 
 static const char usage[] =
     "usage: bench-web [--duration S] [--clients N] [--repeat N] [--benches N]\n"
-    "                 [--domain D] [--node-modules DIR] [--no-page]\n"
+    "                 [--domain D] [--node-modules DIR] [--no-page] [--realtime]\n"
     "\n"
     "Starts trishaked (--table none) and trishake-web on domain D (default 215 to\n"
     "219 by pid) over loopback, then, REPEAT times, a 10 kHz paper-1 run of S s\n"
@@ -39,7 +39,9 @@ static const char usage[] =
     "                              state_to_monitor_ms_* of a plain DDS reader\n"
     "  gateway_cpu_pct_per_client  the gateway's CPU with N clients / N, beside\n"
     "                              gateway_cpu_pct_no_clients\n"
-    "  pacing_error_us_p99_10khz   the daemon's, with and without the clients\n"
+    "  pacing_error_us_p99_10khz   the daemon's, with and without the clients (each\n"
+    "                              run's, and all their blocks pooled, with the\n"
+    "                              parts of a block's lateness)\n"
     "  page_fps                    the page's plot redraws a second during a run,\n"
     "                              with N benches on the page\n"
     "\n"
@@ -50,6 +52,7 @@ static const char usage[] =
     "  --domain D         DDS domain (0 to 232)\n"
     "  --node-modules DIR playwright-core's node_modules (default the source tree's)\n"
     "  --no-page          no page_fps\n"
+    "  --realtime         the daemon with --realtime on (its run thread at SCHED_FIFO)\n"
     "Exit status: 0 measured, 1 a failure to measure (said why), 2 bad usage.\n";
 
 typedef struct opts {
@@ -57,7 +60,7 @@ typedef struct opts {
   int clients, repeat, benches;
   unsigned domain;
   const char *node_modules;
-  int page;
+  int page, realtime;
 } opts;
 
 static int cmp_double(const void *a, const void *b) {
@@ -95,6 +98,9 @@ static int parse_opts(int argc, char **argv, opts *o) {
       exit(0);
     } else if (!strcmp(a, "--no-page")) {
       o->page = 0;
+      continue;
+    } else if (!strcmp(a, "--realtime")) {
+      o->realtime = 1;
       continue;
     } else if (!v) {
       fprintf(stderr, "bench-web: %s needs a value (--help)\n", a);
@@ -541,7 +547,8 @@ static int start(bench *b) {
   snprintf(web, sizeof web, "%s/trishake-web", b->bindir);
   snprintf(dstr, sizeof dstr, "%u", b->o.domain);
   /* At debug: a line a block, the pooled figures' source. */
-  char *dargv[] = {daemon, "--domain", dstr, "--table", "none", "--log-level", "debug", NULL};
+  char *dargv[] = {daemon, "--domain", dstr, "--table", "none", "--log-level", "debug",
+                   "--realtime", b->o.realtime ? "on" : "off", NULL};
   char *wargv[] = {web, "--domain", dstr, "--listen", "127.0.0.1:0", NULL};
   b->daemon = tsb_spawn(dargv, b->daemon_log);
   b->web = tsb_spawn(wargv, b->web_log);
@@ -559,8 +566,10 @@ static int start(bench *b) {
   if (tsdc_wait_server(&b->submit, 10, &info, err, sizeof err) != TSDC_OK)
     return fprintf(stderr, "bench-web: %s\n", err), -1;
   sleep_s(2); /* the daemon's claim of the bench (1.5 s) */
-  printf("domain: %u\nstream: %s\nrun: paper-1, 10 kHz, %g s; %d stream clients; %d pairs\n",
-         b->o.domain, b->url, b->o.duration_s, b->o.clients, b->o.repeat);
+  printf("domain: %u\nstream: %s\nrun: paper-1, 10 kHz, %g s; %d stream clients; %d pairs; "
+         "daemon --realtime %s\n",
+         b->o.domain, b->url, b->o.duration_s, b->o.clients, b->o.repeat,
+         b->o.realtime ? "on" : "off");
   fflush(stdout);
   return 0;
 }
