@@ -184,7 +184,7 @@ static enum MHD_Result answer(void *cls, struct MHD_Connection *c, const char *u
       break;
     case TSWEB_HOST_UNKNOWN:
       return send_error(c, MHD_HTTP_FORBIDDEN,
-                        "this gateway answers to its IP addresses, localhost and the names of "
+                        "this gateway answers under an IP address, localhost or a name of "
                         "--allow-host only (a page under another name may be a DNS rebinding "
                         "attack)");
     case TSWEB_HOST_MALFORMED:
