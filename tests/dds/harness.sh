@@ -67,6 +67,12 @@ start_daemon() {
   wait_for_log "serving " 10 || fail "trishaked on domain $DOMAIN did not serve within 10 s"
 }
 
+# pacing_of ID: "p99 max" (us) from the daemon's pacing line of run ID.
+pacing_of() {
+  line=$(grep "pacing $1:" "$WORK/daemon.log") || fail "no pacing figures for $1"
+  echo "$line" | sed 's/.*p99=\([0-9.]*\) max=\([0-9.]*\).*/\1 \2/'
+}
+
 # spawn CMD...: start in the background, remembered for cleanup; pid in $LAST.
 spawn() {
   "$@" &

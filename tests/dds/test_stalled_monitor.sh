@@ -11,11 +11,6 @@
 LEAD_US=250000
 start_daemon 66 --lead-time 0.25
 
-# pacing_of ID: "p99 max" (us) from the daemon's pacing line of run ID.
-pacing_of() {
-  line=$(grep "pacing $1:" "$WORK/daemon.log") || fail "no pacing figures for $1"
-  echo "$line" | sed 's/.*p99=\([0-9.]*\) max=\([0-9.]*\).*/\1 \2/'
-}
 RUN="--profile paper-1 --rate 1000 --duration 3 --ramp 0.2"
 # Baseline: the same run with nobody stalled.
 # shellcheck disable=SC2086

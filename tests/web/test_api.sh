@@ -33,10 +33,9 @@ grep -q "web-api-run REQ_DONE" "$WORK/daemon.log" &&
   echo "note: the run ended before the bad requests did"
 expect_exit 0 "$RUN" "the run's submit"
 cmp -s "$WORK/run.csv" "$WORK/run.predict.csv" || fail "the run's CSV differs from its prediction"
-line=$(grep "pacing web-api-run:" "$WORK/daemon.log") || fail "no pacing line for the run"
-MAX=$(echo "$line" | sed 's/.*max=\([0-9.]*\).*/\1/')
+set -- $(pacing_of web-api-run); P99=$1; MAX=$2
 awk -v m="$MAX" -v lead="$LEAD_US" 'BEGIN { exit !(m < lead) }' ||
-  fail "the run's blocks late during the bad requests: $line"
-echo "ok a 10 kHz run during the bad requests: DONE, identical, every block on time ($line)"
+  fail "the run's blocks late during the bad requests: p99 $P99 us, max $MAX us"
+echo "ok a 10 kHz run during the bad requests: DONE, identical, every block on time (p99 $P99 us, max $MAX us)"
 stop_web
 echo "ok trishake-web stopped on SIGTERM (exit 0)"
