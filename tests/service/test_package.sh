@@ -98,4 +98,12 @@ timeout 60 systemd-analyze security --offline=yes "$WORK/units/trishaked@bench-1
 level=$(sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\) .*/\1/p' "$WORK/security")
 [ -n "$level" ] || fail "no exposure level in: $(tail -n 3 "$WORK/security")"
 awk -v l="$level" 'BEGIN { exit !(l <= 2.5) }' || fail "exposure $level > 2.5"
+# The packaged config puts the run thread at SCHED_FIFO; a unit that
+# restricted real time would refuse it (the daemon would warn and run
+# without it).
+grep -q '"realtime": "on"' "$ROOT/etc/trishake/trishaked.json" || fail "packaged config lacks \"realtime\": \"on\""
+grep -q 'RestrictRealtime=.*may acquire realtime scheduling' "$WORK/security" ||
+  fail "the unit restricts real time, which the packaged config asks for: $(grep RestrictRealtime "$WORK/security")"
+grep -qx 'LimitRTPRIO=40' "$U" || fail "unit lacks LimitRTPRIO=40"
+echo "ok the packaged config asks for real time (SCHED_FIFO 40) and the unit allows it"
 echo "ok systemd-analyze security: exposure $level"
