@@ -11,6 +11,7 @@ add_library(trishake_client STATIC
   src/monitor_print.c
   src/shortest.cpp
   src/csv_rows.cpp
+  src/csv_writer.c
   src/sample_file.c
   src/hdf5_file.c
   src/summary_print.c
@@ -28,7 +29,10 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 # Shortest round-trip digits (shortest.hpp): Dragonbox, header-only
 # (Debian libdragonbox-dev).
 find_package(dragonbox REQUIRED)
-target_link_libraries(trishake_client PUBLIC trishake_model PRIVATE PkgConfig::HDF5 dragonbox::dragonbox)
+# The CSV writer's formatting worker (csv_writer.c).
+find_package(Threads REQUIRED)
+target_link_libraries(trishake_client PUBLIC trishake_model PRIVATE PkgConfig::HDF5 dragonbox::dragonbox
+  Threads::Threads)
 
 # trishake_client_records: the record options and their motion (records.h),
 # and the gnuplot pictures of a played record. Separate from trishake_client

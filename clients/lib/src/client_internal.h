@@ -63,6 +63,10 @@ size_t tsc__shortest_reference(double v, char *buf);
 /* n samples as CSV rows (no NUL) into buf (at least n * TSC__CSV_ROW_MAX
  * bytes); returns the bytes written. csv_rows.cpp. */
 size_t tsc__csv_rows(const tsk_sample *s, size_t n, char *buf);
+/* n samples as CSV rows to f, formatted cap_rows at a time into buf (at
+ * least cap_rows * TSC__CSV_ROW_MAX bytes), one fwrite each. Returns 0, or
+ * -1 on a stream error (errno set). csv.c. */
+int tsc__csv_write_blocks(FILE *f, const tsk_sample *s, size_t n, char *buf, size_t cap_rows);
 #ifdef __cplusplus
 }
 #endif

@@ -11,6 +11,14 @@
 
 int tsc_csv_write_header(FILE *f) { return fputs(TSC_CSV_HEADER, f) < 0 ? -1 : 0; }
 
+int tsc__csv_write_blocks(FILE *f, const tsk_sample *s, size_t n, char *buf, size_t cap_rows) {
+  for (size_t i = 0; i < n; i += cap_rows) {
+    const size_t len = tsc__csv_rows(s + i, n - i < cap_rows ? n - i : cap_rows, buf);
+    if (fwrite(buf, 1, len, f) != len) return -1;
+  }
+  return 0;
+}
+
 int tsc_csv_write_samples(FILE *f, const tsk_sample *s, size_t n) {
   /* Up to 1024 rows (about 330 kB) formatted into one buffer and given to
    * stdio in one fwrite: larger than the stream's buffer, so stdio writes
@@ -19,11 +27,7 @@ int tsc_csv_write_samples(FILE *f, const tsk_sample *s, size_t n) {
   const size_t cap = n < ROWS ? n : ROWS;
   char *block = malloc(cap * TSC__CSV_ROW_MAX + 1);
   if (!block) return -1; /* errno ENOMEM */
-  int rc = 0;
-  for (size_t i = 0; i < n && rc == 0; i += cap) {
-    const size_t len = tsc__csv_rows(s + i, n - i < cap ? n - i : cap, block);
-    if (fwrite(block, 1, len, f) != len) rc = -1;
-  }
+  const int rc = tsc__csv_write_blocks(f, s, n, block, cap);
   free(block);
   return rc;
 }

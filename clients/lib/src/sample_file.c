@@ -1,6 +1,7 @@
 /* A destination of samples in either format, atomic as tsc_output: CSV
  * through the stream writer, HDF5 through libhdf5 into PATH.tmp. */
 #include "client_internal.h"
+#include "csv_writer.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -41,7 +42,16 @@ int tsc_sample_file_open(tsc_sample_file *sf, const char *path, tsc_format forma
   memset(sf, 0, sizeof *sf);
   sf->format = format;
   sf->compress = compress;
-  if (format == TSC_FORMAT_CSV) return tsc_output_open(&sf->out, path, err, err_size);
+  if (format == TSC_FORMAT_CSV) {
+    const int st = tsc_output_open(&sf->out, path, err, err_size);
+    if (st != TSC_EXIT_OK) return st;
+    if (!(sf->csv = tsc__csv_writer_new(sf->out.f, true))) {
+      (void)snprintf(err, err_size, "%s: out of memory", tsc_output_name(&sf->out));
+      tsc_output_discard(&sf->out);
+      return TSC_EXIT_ERROR;
+    }
+    return TSC_EXIT_OK;
+  }
   int st = tsc_output_open_file(&sf->out, path, err, err_size);
   if (st != TSC_EXIT_OK) return st;
   const tsc_file_meta none = {0};
@@ -62,16 +72,19 @@ int tsc_sample_file_write(tsc_sample_file *sf, const tsk_sample *s, size_t n) {
     rc = tsc__h5_write(sf->h5, s, n);
   else
     rc = (sf->rows == 0 && n > 0 && tsc_csv_write_header(sf->out.f) != 0) ||
-                 tsc_csv_write_samples(sf->out.f, s, n) != 0
+                 tsc__csv_writer_write(sf->csv, s, n) != 0
              ? -1
              : 0;
   if (rc == 0) sf->rows += n;
   return rc;
 }
 
-/* Completes the HDF5 part; on failure says so in err and discards. */
-static int tsc__h5_finish(tsc_sample_file *sf, const tsk_summary *summary, bool complete,
-                          char *err, size_t err_size) {
+/* Joins the CSV's worker (every row is in the stream already) and
+ * completes the HDF5 part; on failure says so in err and discards. */
+static int tsc__finish(tsc_sample_file *sf, const tsk_summary *summary, bool complete,
+                       char *err, size_t err_size) {
+  tsc__csv_writer_free(sf->csv);
+  sf->csv = NULL;
   if (!sf->h5) return 0;
   const int rc = tsc__h5_close(sf->h5, summary, complete);
   sf->h5 = NULL;
@@ -87,17 +100,19 @@ static int tsc__h5_finish(tsc_sample_file *sf, const tsk_summary *summary, bool 
 
 int tsc_sample_file_commit(tsc_sample_file *sf, const tsk_summary *summary, char *err,
                            size_t err_size) {
-  if (tsc__h5_finish(sf, summary, true, err, err_size) != 0) return TSC_EXIT_ERROR;
+  if (tsc__finish(sf, summary, true, err, err_size) != 0) return TSC_EXIT_ERROR;
   return tsc_output_commit(&sf->out, err, err_size);
 }
 
 int tsc_sample_file_keep_partial(tsc_sample_file *sf, const tsk_summary *summary, char *kept,
                                  size_t kept_size, char *err, size_t err_size) {
-  if (tsc__h5_finish(sf, summary, false, err, err_size) != 0) return TSC_EXIT_ERROR;
+  if (tsc__finish(sf, summary, false, err, err_size) != 0) return TSC_EXIT_ERROR;
   return tsc_output_keep_partial(&sf->out, kept, kept_size, err, err_size);
 }
 
 void tsc_sample_file_discard(tsc_sample_file *sf) {
+  tsc__csv_writer_free(sf->csv);
+  sf->csv = NULL;
   if (sf->h5) (void)tsc__h5_close(sf->h5, NULL, false);
   sf->h5 = NULL;
   tsc_output_discard(&sf->out);

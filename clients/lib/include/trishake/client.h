@@ -374,18 +374,23 @@ typedef struct tsc_file_meta {
 } tsc_file_meta;
 
 /* A destination of samples written as they arrive (memory bounded by one
- * chunk whatever the length), atomic as tsc_output. */
+ * chunk whatever the length), atomic as tsc_output. A CSV's rows are
+ * formatted on two threads (a worker the file owns from open to commit,
+ * keep_partial or discard), the same text as tsc_csv_write_samples. */
 typedef struct tsc_sample_file {
   tsc_format format;
   bool compress;
   tsc_output out;
-  struct tsc__h5 *h5; /* HDF5 state, NULL for CSV */
+  struct tsc__h5 *h5;          /* HDF5 state, NULL for CSV */
+  struct tsc__csv_writer *csv; /* CSV rows, NULL for HDF5 */
   uint64_t rows;
 } tsc_sample_file;
 
 /* Opens `path` (NULL or "-": stdout, CSV only) for `format`. Returns
  * TSC_EXIT_OK, TSC_EXIT_USAGE (hdf5 to stdout or a device) or
- * TSC_EXIT_ERROR, with err. `meta` is copied where needed. */
+ * TSC_EXIT_ERROR, with err (out of memory included). `meta` is copied
+ * where needed. A CSV's worker thread that cannot be created leaves one
+ * thread formatting, not an error. */
 int tsc_sample_file_open(tsc_sample_file *sf, const char *path, tsc_format format,
                          bool compress, const tsc_file_meta *meta, char *err, size_t err_size);
 /* Appends n samples (the CSV header before the first). Returns 0 or -1
