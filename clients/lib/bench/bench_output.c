@@ -3,10 +3,12 @@
  * line each. 600 000 samples of paper-1 at 10 kHz (a 60 s profile),
  * predicted once, then written to files in a fresh directory under DIR
  * (default $TMPDIR or /tmp) by
- *   - csv: the CSV writer (tsc_csv_write_samples, shortest round trip),
+ *   - csv: the CSV writer as predict uses it (tsc_sample_file: shortest
+ *     round trip, rows formatted on two threads),
+ *   - csv one_thread: the same rows by tsc_csv_write_samples, one thread,
  *   - hdf5: the HDF5 writer (tsc_sample_file, --format hdf5),
  *   - printf17g: the writer before it, one fprintf of 16 "%.17g" a row,
- * each through the stream buffer tsc_output gives a file; the three take
+ * each through the stream buffer tsc_output gives a file; the four take
  * turns, three times, so that a load on the machine falls on each alike,
  * and each figure is its median (wall clock; the process's CPU time beside
  * it). Then the conversion alone, every value of the samples into one
@@ -70,10 +72,18 @@ static double convert_ns(size_t (*conv)(double, char *), const tsk_sample *s, si
   return total > 0 ? 1e9 * dt / (16.0 * (double)n) : -1;
 }
 
-enum { WRITER_CSV, WRITER_HDF5, WRITER_PRINTF17G };
+enum { WRITER_CSV, WRITER_CSV_ONE_THREAD, WRITER_HDF5, WRITER_PRINTF17G, N_WRITERS };
 
-/* Writes every sample with `writer` to `path` in blocks of 1024 (as
- * predict does); returns the seconds it took, or -1. */
+/* Samples a write, as predict writes them (cmd_predict.c). */
+enum { BENCH_BLOCK = 1024 };
+
+/* The rows of one block by a stream writer of one thread. */
+static int one_thread_rows(int writer, FILE *f, const tsk_sample *s, size_t n) {
+  return writer == WRITER_PRINTF17G ? printf17g_rows(f, s, n) : tsc_csv_write_samples(f, s, n);
+}
+
+/* Writes every sample with `writer` to `path` in blocks of BENCH_BLOCK
+ * (as predict does); returns the seconds it took, or -1. */
 static double write_all(int writer, const char *path, const tsk_sample *s, size_t n) {
   char err[512];
   const double t0 = now_s();
@@ -83,12 +93,12 @@ static double write_all(int writer, const char *path, const tsk_sample *s, size_
     fprintf(stderr, "bench-output: %s\n", err);
     return -1;
   }
-  for (size_t i = 0; i < n; i += 1024) {
-    const size_t k = n - i < 1024 ? n - i : 1024;
-    const int rc = writer == WRITER_PRINTF17G
-                       ? ((i == 0 && tsc_csv_write_header(sf.out.f) != 0) ||
-                          printf17g_rows(sf.out.f, s + i, k) != 0)
-                       : tsc_sample_file_write(&sf, s + i, k);
+  const bool own_rows = writer == WRITER_PRINTF17G || writer == WRITER_CSV_ONE_THREAD;
+  for (size_t i = 0; i < n; i += BENCH_BLOCK) {
+    const size_t k = n - i < BENCH_BLOCK ? n - i : BENCH_BLOCK;
+    const int rc = own_rows ? ((i == 0 && tsc_csv_write_header(sf.out.f) != 0) ||
+                               one_thread_rows(writer, sf.out.f, s + i, k) != 0)
+                            : tsc_sample_file_write(&sf, s + i, k);
     if (rc != 0) {
       tsc_sample_file_discard(&sf);
       fprintf(stderr, "bench-output: writing %s failed\n", path);
@@ -141,14 +151,16 @@ int main(int argc, char **argv) {
     perror("bench-output: mkdtemp");
     return 1;
   }
-  static const char *const names[3] = {"csv", "hdf5", "printf17g"};
-  static const char *const files[3] = {"out.csv", "out.h5", "out17g.csv"};
+  static const char *const names[N_WRITERS] = {
+      "csv_write_samples_per_s", "csv_write_samples_per_s_one_thread",
+      "hdf5_write_samples_per_s", "printf17g_write_samples_per_s"};
+  static const char *const files[N_WRITERS] = {"out.csv", "out1.csv", "out.h5", "out17g.csv"};
   enum { RUNS = 3 };
-  double wall[3][RUNS], cpu[3][RUNS], rate[3];
-  long bytes[3] = {-1, -1, -1};
+  double wall[N_WRITERS][RUNS], cpu[N_WRITERS][RUNS], rate[N_WRITERS];
+  long bytes[N_WRITERS] = {-1, -1, -1, -1};
   int status = 0;
   for (int k = 0; k < RUNS && status == 0; k++)
-    for (int w = 0; w < 3 && status == 0; w++) {
+    for (int w = 0; w < N_WRITERS && status == 0; w++) {
       char path[4200];
       snprintf(path, sizeof path, "%s/%s", dir, files[w]);
       const double c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
@@ -159,17 +171,17 @@ int main(int argc, char **argv) {
       if (f) fclose(f);
       remove(path);
     }
-  for (int w = 0; w < 3 && status == 0; w++) {
+  for (int w = 0; w < N_WRITERS && status == 0; w++) {
     qsort(wall[w], RUNS, sizeof wall[w][0], cmp_double);
     qsort(cpu[w], RUNS, sizeof cpu[w][0], cmp_double);
     rate[w] = (double)n / wall[w][RUNS / 2];
-    printf("%s_write_samples_per_s: %.0f samples/s (%zu samples in %.3f s, CPU %.3f s, %.1f MB; "
+    printf("%s: %.0f samples/s (%zu samples in %.3f s, CPU %.3f s, %.1f MB; "
            "median of %d)\n",
            names[w], rate[w], n, wall[w][RUNS / 2], cpu[w][RUNS / 2], (double)bytes[w] / 1e6,
            RUNS);
   }
   if (status == 0)
-    printf("csv_speedup_over_printf17g: %.2f x\n", rate[0] / rate[2]);
+    printf("csv_speedup_over_printf17g: %.2f x\n", rate[WRITER_CSV] / rate[WRITER_PRINTF17G]);
   double conv[2][RUNS];
   for (int k = 0; k < RUNS && status == 0; k++) {
     conv[0][k] = convert_ns(tsc__shortest, s, n);
