@@ -9,6 +9,10 @@ endforeach()
 tsk_add_unit_test(cli_shortest test_shortest.c trishake_client m)
 target_include_directories(cli_shortest PRIVATE ${PROJECT_SOURCE_DIR}/clients/lib/src)
 
+# The two-thread CSV writer against the one-thread one (internals too).
+tsk_add_unit_test(cli_csv_writer test_csv_writer.c trishake_client)
+target_include_directories(cli_csv_writer PRIVATE ${PROJECT_SOURCE_DIR}/clients/lib/src)
+
 add_library(cli_test_run STATIC cli_run.c)
 target_compile_definitions(cli_test_run PUBLIC TRISHAKE_BIN="$<TARGET_FILE:trishake>")
 target_include_directories(cli_test_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
