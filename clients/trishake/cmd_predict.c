@@ -11,9 +11,11 @@
 
 static const char *const tsc__predict_cmd = "predict";
 
-/* Samples per tsk_predict_block call: large enough to amortise the call
- * and the writes, small enough to stay in cache (1024 * 168 B). */
-enum { TSC__CHUNK = 1024 };
+/* Samples per tsk_predict_block call and per write: large enough to
+ * amortise the call and give the CSV writer's two threads 16 blocks to
+ * share (its worker idles while the model runs), small enough to keep
+ * memory bounded (4096 * 168 B). */
+enum { TSC__CHUNK = 4096 };
 
 enum { TSC__OPT_ROBOT = TSC_OPT_PROFILE_END };
 

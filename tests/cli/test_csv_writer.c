@@ -150,8 +150,8 @@ static void test_paper1_through_sample_file(void **state) {
   tsc_sample_file sf;
   open_csv(&sf, "p1.csv");
   assert_int_equal(threads_now(), before + 1);
-  for (size_t i = 0; i < PAPER1_N; i += 1024)
-    assert_int_equal(tsc_sample_file_write(&sf, paper1 + i, PAPER1_N - i < 1024 ? PAPER1_N - i : 1024),
+  for (size_t i = 0; i < PAPER1_N; i += 4096)
+    assert_int_equal(tsc_sample_file_write(&sf, paper1 + i, PAPER1_N - i < 4096 ? PAPER1_N - i : 4096),
                      0);
   assert_true(tsc__csv_writer_worker_blocks(sf.csv) > 0);
   char err[256];

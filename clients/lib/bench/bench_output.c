@@ -1,7 +1,8 @@
 /*
  * bench-output: how fast the sample writers write, one "name: VALUE UNIT"
  * line each. 600 000 samples of paper-1 at 10 kHz (a 60 s profile),
- * predicted once, then written to files in a fresh directory under DIR
+ * predicted once, then written (in blocks of 4096, as predict writes
+ * them) to files in a fresh directory under DIR
  * (default $TMPDIR or /tmp) by
  *   - csv: the CSV writer as predict uses it (tsc_sample_file: shortest
  *     round trip, rows formatted on two threads),
@@ -75,7 +76,7 @@ static double convert_ns(size_t (*conv)(double, char *), const tsk_sample *s, si
 enum { WRITER_CSV, WRITER_CSV_ONE_THREAD, WRITER_HDF5, WRITER_PRINTF17G, N_WRITERS };
 
 /* Samples a write, as predict writes them (cmd_predict.c). */
-enum { BENCH_BLOCK = 1024 };
+enum { BENCH_BLOCK = 4096 };
 
 /* The rows of one block by a stream writer of one thread. */
 static int one_thread_rows(int writer, FILE *f, const tsk_sample *s, size_t n) {
