@@ -7,7 +7,8 @@
 
 namespace tsf {
 
-Results::Results(std::string bench_id, std::string request_id, double rate_hz, std::FILE *out)
+Results::Results(std::string bench_id, std::string request_id, double rate_hz,
+                 tsc_sample_file *out)
     : bench_id_(std::move(bench_id)), request_id_(std::move(request_id)), rate_hz_(rate_hz),
       out_(out) {}
 
@@ -93,8 +94,7 @@ bool Results::flush() {
         s.tau_N[j] = force.tau_N()[3 * i + j];
       }
     }
-    if (out_ && ((samples_written_ == 0 && tsc_csv_write_header(out_) != 0) ||
-                 tsc_csv_write_samples(out_, rows_.data(), n) != 0)) {
+    if (out_ && tsc_sample_file_write(out_, rows_.data(), n) != 0) {
       write_failed_ = true;
       return fail("writing the CSV failed");
     }

@@ -12,16 +12,18 @@
 #include <vector>
 
 #include "trishake.h"
+#include "trishake/client.h"
 #include "trishake/model.h"
 
 namespace tsf {
 
 class Results {
 public:
-  // Rows go to `out` (may be null: count only, for the benchmark). t_s of
-  // row i of a block is (first_sample + i) / rate_hz, in double, exactly as
+  // Rows go to `out` (may be null: count only, for the benchmark), through
+  // the sample file's writer as `trishake submit` writes them. t_s of row i
+  // of a block is (first_sample + i) / rate_hz, in double, exactly as
   // tsk_predict_block computes it, so the CSV equals a local prediction's.
-  Results(std::string bench_id, std::string request_id, double rate_hz, std::FILE *out);
+  Results(std::string bench_id, std::string request_id, double rate_hz, tsc_sample_file *out);
 
   // Each returns false on a protocol error (see problem()); blocks of other
   // requests are ignored (true).
@@ -44,7 +46,7 @@ private:
 
   std::string bench_id_, request_id_;
   double rate_hz_;
-  std::FILE *out_;
+  tsc_sample_file *out_;
   std::map<uint32_t, trishake::CommandBlock> commands_;
   std::map<uint32_t, trishake::ForceBlock> forces_;
   int64_t last_command_seq_ = -1, last_force_seq_ = -1;

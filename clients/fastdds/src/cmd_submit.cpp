@@ -132,7 +132,7 @@ static int report(const Outcome &r, const std::string &request_id, bool progress
 
 // Interrupted (SIGINT, SIGTERM): the request was aborted on the daemon;
 // what arrived is kept as FILE.partial, as `trishake submit` keeps it.
-static int keep_partial(tsc_output *out, const Outcome &r, const std::string &id, int sig,
+static int keep_partial(tsc_sample_file *out, const Outcome &r, const std::string &id, int sig,
                         bool progress) {
   if (progress)
     (void)std::fputc('\n', stderr);
@@ -143,13 +143,14 @@ static int keep_partial(tsc_output *out, const Outcome &r, const std::string &id
                                     (reason_name(st->reason()) + 7) + ")"
                               : r.message;
   if (r.samples == 0) {
-    tsc_output_discard(out);
+    tsc_sample_file_discard(out);
     error(submit_cmd, "%s: interrupted by %s: %s; no samples received, no file written",
           id.c_str(), sig_name, end.c_str());
     return TSC_EXIT_ABORTED;
   }
   char kept[4200], err[512];
-  if (tsc_output_keep_partial(out, kept, sizeof kept, err, sizeof err) != TSC_EXIT_OK) {
+  if (tsc_sample_file_keep_partial(out, nullptr, kept, sizeof kept, err, sizeof err) !=
+      TSC_EXIT_OK) {
     error(submit_cmd, "%s", err);
     return TSC_EXIT_ERROR;
   }
@@ -238,9 +239,9 @@ static int exchange(const SubmitOptions &o, tsc_profile_view view, RecordPtr dis
       return TSC_EXIT_ABORTED;
     }
   }
-  tsc_output out;
+  tsc_sample_file out;
   char err[256];
-  int st = tsc_output_open(&out, o.out_path, err, sizeof err);
+  int st = tsc_sample_file_open(&out, o.out_path, TSC_FORMAT_CSV, false, nullptr, err, sizeof err);
   if (st != TSC_EXIT_OK) {
     error(submit_cmd, "%s", err);
     return st;
@@ -249,13 +250,13 @@ static int exchange(const SubmitOptions &o, tsc_profile_view view, RecordPtr dis
   const trishake::ProfileRequest rq =
       make_request(view, o.mode, o.net.bench_id, id, who, motion.m.disp);
   const Submitter::Progress progress = progress_line();
-  stop.doomed_file(out.tmp_path);
+  stop.doomed_file(out.out.tmp_path);
   Outcome r;
   try {
-    r = submitter.run(rq, out.f, timeout_s - seconds_since(t0), progress);
+    r = submitter.run(rq, &out, timeout_s - seconds_since(t0), progress);
   } catch (...) {
     stop.doomed_file(nullptr);
-    tsc_output_discard(&out);
+    tsc_sample_file_discard(&out);
     throw;
   }
   stop.doomed_file(nullptr);
@@ -263,13 +264,13 @@ static int exchange(const SubmitOptions &o, tsc_profile_view view, RecordPtr dis
     return keep_partial(&out, r, id, stop.signal(), progress != nullptr);
   if (r.exit_status == TSC_EXIT_OK || r.exit_status == TSC_EXIT_LIMIT ||
       (r.exit_status == TSC_EXIT_ABORTED && r.complete)) {
-    st = tsc_output_commit(&out, err, sizeof err);
+    st = tsc_sample_file_commit(&out, nullptr, err, sizeof err);
     if (st != TSC_EXIT_OK) {
       error(submit_cmd, "%s", err);
       return st;
     }
   } else {
-    tsc_output_discard(&out);
+    tsc_sample_file_discard(&out);
   }
   return report(r, id, progress != nullptr);
 }

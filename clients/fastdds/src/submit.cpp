@@ -119,7 +119,7 @@ bool Submitter::drain(const trishake::ProfileRequest &rq, Results *results, Outc
 // record, REQ_DONE 2 s before the CSV was written, reported as lost).
 static constexpr double blocks_grace_s = TSC_BLOCKS_GRACE_S;
 
-Outcome Submitter::run(const trishake::ProfileRequest &rq, std::FILE *out, double timeout_s,
+Outcome Submitter::run(const trishake::ProfileRequest &rq, tsc_sample_file *out, double timeout_s,
                        const Progress &progress) {
   Outcome o;
   Results results(rq.bench_id(), rq.request_id(), rq.rate_hz(), out);

@@ -58,7 +58,7 @@ public:
   // `timeout_s` after writing it. On a stop signal the request is aborted on
   // the daemon (so a run does not go on without its client) and the outcome
   // is TSC_EXIT_ABORTED.
-  Outcome run(const trishake::ProfileRequest &rq, std::FILE *out, double timeout_s,
+  Outcome run(const trishake::ProfileRequest &rq, tsc_sample_file *out, double timeout_s,
               const Progress &progress = nullptr);
 
 private:
