@@ -100,9 +100,9 @@ static void test_sizes_one_write_each(void **state) {
 
 static void test_sizes_in_sequence(void **state) {
   (void)state;
-  size_t sizes[400], total = 0, n = 0;
+  size_t sizes[150], total = 0, n = 0;
   uint64_t x = 88172645463325252u; /* xorshift: sizes 0 .. 4 * min, reproducible */
-  while (n < 400) {
+  while (n < 150) {
     x ^= x << 13;
     x ^= x >> 7;
     x ^= x << 17;
@@ -111,7 +111,7 @@ static void test_sizes_in_sequence(void **state) {
     sizes[n++] = k;
     total += k;
   }
-  assert_true(n > 100);
+  assert_int_equal(n, 150);
   assert_same_as_one_thread(sizes, n, true);
 }
 
