@@ -10,14 +10,9 @@ static char *write_to_string(const tsk_sample *s, size_t n) {
   assert_non_null(f);
   assert_int_equal(tsc_csv_write_header(f), 0);
   assert_int_equal(tsc_csv_write_samples(f, s, n), 0);
-  long len = ftell(f);
+  size_t len;
+  char *text = tsc_test_slurp(f, &len);
   assert_true(len > 0);
-  rewind(f);
-  char *text = malloc((size_t)len + 1);
-  assert_non_null(text);
-  assert_int_equal(fread(text, 1, (size_t)len, f), (size_t)len);
-  text[len] = '\0';
-  fclose(f);
   return text;
 }
 

@@ -46,19 +46,27 @@ static int teardown_paper1(void **state) {
   return 0;
 }
 
-/* What a stream holds, NUL-terminated; *len its length. Closes f. */
-static char *slurp(FILE *f, size_t *len) {
-  assert_int_equal(fflush(f), 0);
-  const long n = ftell(f);
-  assert_true(n >= 0);
-  rewind(f);
-  char *text = malloc((size_t)n + 1);
-  assert_non_null(text);
-  assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
-  text[n] = '\0';
-  fclose(f);
-  *len = (size_t)n;
-  return text;
+/* Asserts that two streams hold the same bytes; closes both. */
+static void assert_streams_equal(FILE *a, FILE *b) {
+  size_t la, lb;
+  char *ta = tsc_test_slurp(a, &la), *tb = tsc_test_slurp(b, &lb);
+  assert_int_equal(la, lb);
+  assert_memory_equal(ta, tb, la);
+  free(ta);
+  free(tb);
+}
+
+/* Asserts that `path` holds the header and the first n rows of paper1 as
+ * the one-thread writer writes them; removes it. */
+static void assert_file_is_paper1(const char *path, size_t n) {
+  FILE *f = fopen(path, "rb"), *ref = tmpfile();
+  assert_non_null(f);
+  assert_non_null(ref);
+  assert_int_equal(fseek(f, 0, SEEK_END), 0);
+  assert_int_equal(tsc_csv_write_header(ref), 0);
+  assert_int_equal(tsc_csv_write_samples(ref, paper1, n), 0);
+  assert_streams_equal(f, ref);
+  assert_int_equal(remove(path), 0);
 }
 
 /* Asserts that the two-thread writer writes, for the writes of sizes[]
@@ -78,19 +86,15 @@ static void assert_same_as_one_thread(const size_t *sizes, size_t n_sizes, bool 
     at += sizes[i];
   }
   tsc__csv_writer_free(w);
-  size_t la, lb;
-  char *ta = slurp(a, &la), *tb = slurp(b, &lb);
-  assert_int_equal(la, lb);
-  assert_memory_equal(ta, tb, la);
-  free(ta);
-  free(tb);
+  assert_streams_equal(a, b);
 }
 
 static void test_sizes_one_write_each(void **state) {
   (void)state;
   const size_t min = TSC__CSV_TWO_THREADS_MIN, block = TSC__CSV_BLOCK_ROWS;
-  const size_t sizes[] = {0,       1,           2,           3,           min - 1,
-                          min,     min + 1,     block * TSC__CSV_SLOTS,   block * 9 + 7,
+  const size_t sizes[] = {0,       1,       2,
+                          3,       min - 1, min,
+                          min + 1, block * TSC__CSV_SLOTS, block * 9 + 7,
                           block * TSC__CSV_SLOTS * 5 + 1};
   for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++) {
     assert_same_as_one_thread(&sizes[i], 1, true);
@@ -150,9 +154,10 @@ static void test_paper1_through_sample_file(void **state) {
   tsc_sample_file sf;
   open_csv(&sf, "p1.csv");
   assert_int_equal(threads_now(), before + 1);
-  for (size_t i = 0; i < PAPER1_N; i += 4096)
-    assert_int_equal(tsc_sample_file_write(&sf, paper1 + i, PAPER1_N - i < 4096 ? PAPER1_N - i : 4096),
-                     0);
+  for (size_t i = 0; i < PAPER1_N; i += 4096) {
+    const size_t k = PAPER1_N - i < 4096 ? PAPER1_N - i : 4096;
+    assert_int_equal(tsc_sample_file_write(&sf, paper1 + i, k), 0);
+  }
   assert_true(tsc__csv_writer_worker_blocks(sf.csv) > 0);
   char err[256];
   assert_int_equal(tsc_sample_file_commit(&sf, NULL, err, sizeof err), TSC_EXIT_OK);
@@ -160,19 +165,7 @@ static void test_paper1_through_sample_file(void **state) {
 
   char p[256];
   (void)snprintf(p, sizeof p, "%s/p1.csv", dir);
-  FILE *f = fopen(p, "rb"), *ref = tmpfile();
-  assert_non_null(f);
-  assert_non_null(ref);
-  assert_int_equal(fseek(f, 0, SEEK_END), 0);
-  assert_int_equal(tsc_csv_write_header(ref), 0);
-  assert_int_equal(tsc_csv_write_samples(ref, paper1, PAPER1_N), 0);
-  size_t la, lb;
-  char *ta = slurp(f, &la), *tb = slurp(ref, &lb);
-  assert_int_equal(la, lb);
-  assert_memory_equal(ta, tb, la);
-  free(ta);
-  free(tb);
-  assert_int_equal(remove(p), 0);
+  assert_file_is_paper1(p, PAPER1_N);
 }
 
 /* Discard and keep_partial join the worker, idle since open or after
@@ -199,19 +192,7 @@ static void test_worker_joined(void **state) {
   assert_int_equal(tsc_sample_file_keep_partial(&sf, NULL, kept, sizeof kept, err, sizeof err),
                    TSC_EXIT_OK);
   assert_int_equal(threads_now(), before);
-  FILE *f = fopen(kept, "rb"), *ref = tmpfile();
-  assert_non_null(f);
-  assert_non_null(ref);
-  assert_int_equal(fseek(f, 0, SEEK_END), 0);
-  assert_int_equal(tsc_csv_write_header(ref), 0);
-  assert_int_equal(tsc_csv_write_samples(ref, paper1, 5000), 0);
-  size_t la, lb;
-  char *ta = slurp(f, &la), *tb = slurp(ref, &lb);
-  assert_int_equal(la, lb);
-  assert_memory_equal(ta, tb, la);
-  free(ta);
-  free(tb);
-  assert_int_equal(remove(kept), 0);
+  assert_file_is_paper1(kept, 5000);
 }
 
 /* A write that fails in the middle (the file size limit: EFBIG from the

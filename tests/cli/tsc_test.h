@@ -28,4 +28,20 @@
     }                                                                                              \
   } while (0)
 
+/* What stream f holds from its start to where it stands, NUL-terminated
+ * (malloc'd); *len its length. Closes f. */
+static inline char *tsc_test_slurp(FILE *f, size_t *len) {
+  assert_int_equal(fflush(f), 0);
+  const long n = ftell(f);
+  assert_true(n >= 0);
+  rewind(f);
+  char *text = malloc((size_t)n + 1);
+  assert_non_null(text);
+  assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
+  text[n] = '\0';
+  fclose(f);
+  *len = (size_t)n;
+  return text;
+}
+
 #endif
