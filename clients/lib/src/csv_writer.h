@@ -17,8 +17,8 @@
 
 /* Rows a block; blocks in flight (formatted, not yet written). */
 enum { TSC__CSV_BLOCK_ROWS = 256, TSC__CSV_SLOTS = 4 };
-/* Fewer rows than this in one write: the caller formats them alone (the
- * worker's wake-up would cost more than it saves). */
+/* Fewer rows than this in one write: the caller formats them alone (one
+ * block cannot be shared, and waking the worker for it only costs). */
 enum { TSC__CSV_TWO_THREADS_MIN = 2 * TSC__CSV_BLOCK_ROWS };
 
 typedef struct tsc__csv_writer tsc__csv_writer;
@@ -29,8 +29,8 @@ typedef struct tsc__csv_writer tsc__csv_writer;
 tsc__csv_writer *tsc__csv_writer_new(FILE *f, bool two_threads);
 
 /* Writes one row per sample, as tsc_csv_write_samples. Returns 0, or -1
- * on a stream error (errno set; nothing of the failed block is written
- * after it, the worker is idle again). */
+ * on a stream error (errno set; no block after the failed one is written,
+ * and the worker is idle again: the caller discards the file). */
 int tsc__csv_writer_write(tsc__csv_writer *w, const tsk_sample *s, size_t n);
 
 /* 2 when a worker formats beside the caller, 1 when not. */
