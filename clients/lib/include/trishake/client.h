@@ -240,9 +240,9 @@ int tsc_csv_write_header(FILE *f);
 
 /* Writes one row per sample, every value the shortest decimal that strtod
  * reads back as the same double ("0.1", "-0", "1e-07": README.md, "Output
- * files"). No allocation; the stream's own buffering does the rest (give a
- * file a large buffer with setvbuf for speed: tsc_output_open does).
- * Returns 0, or -1 on a stream error (errno set). */
+ * files"), on the calling thread, through a buffer of up to 1024 rows
+ * allocated for the call. Returns 0, or -1 on a stream error or when out of
+ * memory (errno set). */
 int tsc_csv_write_samples(FILE *f, const tsk_sample *s, size_t n);
 
 /* One row of any other table (monitor --csv), field by field: text fields
