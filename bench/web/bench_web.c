@@ -41,7 +41,8 @@ static const char usage[] =
     "                              gateway_cpu_pct_no_clients\n"
     "  pacing_error_us_p99_10khz   the daemon's, with and without the clients (each\n"
     "                              run's, and all their blocks pooled, with the\n"
-    "                              parts of a block's lateness)\n"
+    "                              parts of a block's lateness and the blocks whose\n"
+    "                              writes took over 2 ms)\n"
     "  page_fps                    the page's plot redraws a second during a run,\n"
     "                              with N benches on the page\n"
     "\n"
@@ -452,6 +453,17 @@ static double median(const double *v, int n) {
   return n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
 }
 
+/* Blocks of `s` from index `from` whose two writes took over 2 ms: on
+ * these VMs a write that wakes a reader on the idle vCPU sometimes waits
+ * ~2.7 ms for the host (README.md, "Benchmarks"), in stretches that come
+ * and go whatever the clients do; counted so that a run's p99 can be read
+ * with them. */
+static size_t slow_writes(const blocks *s, size_t from) {
+  size_t n = 0;
+  for (size_t i = from; i < s->n; i++) n += s->v[B_WRITTEN][i] > 2000;
+  return n;
+}
+
 static void print_list(const char *name, const double *v, int n, const char *unit) {
   printf("%s:", name);
   for (int i = 0; i < n; i++) printf(" %.1f", v[i]);
@@ -469,13 +481,15 @@ static int measure(bench *b) {
     const size_t n_without = b->without.n, n_with = b->with.n;
     int ok = paced_run(b, id, &b->pacing_without[r], &b->cpu_without[r], &b->without) == 0;
     if (ok)
-      printf("run %d without clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
-             b->pacing_without[r], b->cpu_without[r]);
+      printf("run %d without clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%, "
+             "%zu blocks with writes over 2 ms\n",
+             k, b->pacing_without[r], b->cpu_without[r], slow_writes(&b->without, n_without));
     snprintf(id, sizeof id, "bench-web-with-%d-%ld", k, (long)getpid());
     ok = ok && run_with_clients(b, id, &b->pacing_with[r], &b->cpu_with[r]) == 0;
     if (ok)
-      printf("run %d with %d clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%\n", k,
-             n, b->pacing_with[r], b->cpu_with[r]);
+      printf("run %d with %d clients: pacing_error_us_p99_10khz %.1f us, gateway_cpu %.2f %%, "
+             "%zu blocks with writes over 2 ms\n",
+             k, n, b->pacing_with[r], b->cpu_with[r], slow_writes(&b->with, n_with));
     else {
       printf("run %d: failed (said why on stderr), left out\n", k);
       b->without.n = n_without, b->with.n = n_with;
@@ -524,6 +538,8 @@ static int measure(bench *b) {
     printf("pacing_split_us_p99_%s: woke %.1f, computed %.1f, written %.1f us\n",
            i ? "with" : "without", percentile(s->v[B_WOKE], s->n, 0.99),
            percentile(s->v[B_COMPUTED], s->n, 0.99), percentile(s->v[B_WRITTEN], s->n, 0.99));
+    printf("pacing_slow_writes_%s: %zu of %zu blocks (writes over 2 ms)\n", i ? "with" : "without",
+           slow_writes(s, 0), s->n);
   }
   fflush(stdout);
   const int page = b->o.page ? page_figures(b) : 0;
