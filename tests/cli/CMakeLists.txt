@@ -32,6 +32,9 @@ pkg_check_modules(TSC_TEST_HDF5 REQUIRED IMPORTED_TARGET hdf5)
 tsk_add_unit_test(cli_predict_hdf5 test_predict_hdf5.c cli_test_run PkgConfig::TSC_TEST_HDF5)
 add_dependencies(cli_predict_hdf5 trishake)
 target_compile_definitions(cli_predict_hdf5 PRIVATE TSC_TEST_VERSION="${PROJECT_VERSION}")
+# The measured output as HDF5 against its CSV, read back with the library.
+tsk_add_unit_test(cli_measured_hdf5 test_measured_hdf5.c trishake_client m
+                  PkgConfig::TSC_TEST_HDF5)
 
 # Shell tests of the output files (no DDS): other tools read the HDF5, an
 # interrupted predict keeps FILE.partial, a full disk (a tmpfs in a mount

@@ -32,6 +32,25 @@ struct tsc__h5 *tsc__h5_create(const char *path, bool compress, const tsc_file_m
 int tsc__h5_write(struct tsc__h5 *h, const tsk_sample *s, size_t n);
 int tsc__h5_close(struct tsc__h5 *h, const tsk_summary *summary, bool complete);
 
+/* The measured layout (measured.c): its datasets by index, filled a row at
+ * a time through tsc__h5_cell (width doubles of the row being gathered;
+ * _u64 for `sample`) and tsc__h5_row_done (0, or -1 when a chunk's write
+ * failed). Create as tsc__h5_create; closed with a NULL summary. */
+enum tsc__h5_measured_ds {
+  TSC__H5_M_T, TSC__H5_M_SAMPLE, TSC__H5_M_RHO_CMD, TSC__H5_M_RHO, TSC__H5_M_ERR,
+  TSC__H5_M_FORCE, TSC__H5_M_TAU_FF, TSC__H5_M_RHODOT, TSC__H5_M_XDDOT, TSC__H5_M_YDDOT,
+  TSC__H5_M_THETADDOT, TSC__H5_M_X, TSC__H5_M_Y, TSC__H5_M_THETA, TSC__H5_M_LATE,
+  TSC__H5_M_COUNT
+};
+struct tsc__h5 *tsc__h5_create_measured(const char *path, bool compress,
+                                        const tsc_file_meta *meta);
+double *tsc__h5_cell(struct tsc__h5 *h, int ds);
+uint64_t *tsc__h5_cell_u64(struct tsc__h5 *h, int ds);
+int tsc__h5_row_done(struct tsc__h5 *h);
+/* An attribute of the file: 0, or -1 (and every later call fails). */
+int tsc__h5_attr_doubles(struct tsc__h5 *h, const char *name, const double *v, size_t n);
+int tsc__h5_attr_u64(struct tsc__h5 *h, const char *name, uint64_t v);
+
 /* A sample's 16 values in the CSV's column order (TSC_CSV_HEADER). */
 static inline void tsc__sample_columns(const tsk_sample *x, double v[16]) {
   v[0] = x->t_s;

@@ -1,6 +1,6 @@
-/* Samples as HDF5 (libhdf5): one extendible, chunked dataset per quantity
- * with its unit as an attribute, the run's description as attributes of the
- * file. Rows are gathered into one chunk per dataset and written when it is
+/* Samples, or what a table measured, as HDF5 (libhdf5): one extendible,
+ * chunked dataset per quantity with its unit as an attribute, the run's
+ * description as attributes of the file. Rows are gathered into one chunk per dataset and written when it is
  * full, so memory stays at one chunk whatever the length. */
 #include "client_internal.h"
 
@@ -9,30 +9,66 @@
 #include <string.h>
 
 /* Rows per chunk: 4096 x 3 doubles = 96 kB, well inside HDF5's 1 MB chunk
- * cache, and few enough writes (8 per chunk) to stream at memory speed. */
-enum { TSC__H5_CHUNK = 4096, TSC__H5_NDS = 8 };
+ * cache, and few enough writes (one per dataset a chunk) to stream at memory
+ * speed. */
+enum { TSC__H5_CHUNK = 4096, TSC__H5_MAX_DS = 15 };
 
-/* The datasets: CSV names, so that a column is found by the same name in
+/* A dataset: its CSV name, so that a column is found by the same name in
  * either format; the vectors are [n, 3] by actuator. */
-static const struct {
+typedef struct {
   const char *name, *units, *columns;
   int width;
-} tsc__h5_ds[TSC__H5_NDS] = {
-    {"t_s", "s", NULL, 1},
-    {"x_m", "m", NULL, 1},
-    {"y_m", "m", NULL, 1},
-    {"theta_rad", "rad", NULL, 1},
-    {"rho_m", "m", "actuator 1, 2, 3 (from mid-stroke)", 3},
-    {"rhodot_mps", "m/s", "actuator 1, 2, 3", 3},
-    {"rhoddot_mps2", "m/s^2", "actuator 1, 2, 3", 3},
-    {"tau_N", "N", "actuator 1, 2, 3", 3},
+  bool u64; /* uint64 in the file and in memory, else double */
+} tsc__h5_col;
+
+typedef struct {
+  const char *format; /* the file's "format" attribute */
+  int n_ds;
+  const tsc__h5_col *ds;
+} tsc__h5_layout;
+
+static const tsc__h5_col tsc__h5_samples_ds[] = {
+    {"t_s", "s", NULL, 1, false},
+    {"x_m", "m", NULL, 1, false},
+    {"y_m", "m", NULL, 1, false},
+    {"theta_rad", "rad", NULL, 1, false},
+    {"rho_m", "m", "actuator 1, 2, 3 (from mid-stroke)", 3, false},
+    {"rhodot_mps", "m/s", "actuator 1, 2, 3", 3, false},
+    {"rhoddot_mps2", "m/s^2", "actuator 1, 2, 3", 3, false},
+    {"tau_N", "N", "actuator 1, 2, 3", 3, false},
 };
 
+/* In the order of enum tsc__h5_measured_ds. */
+static const tsc__h5_col tsc__h5_measured_ds[] = {
+    {"t_s", "s", NULL, 1, false},
+    {"sample", "1", NULL, 1, true},
+    {"rho_cmd_m", "m", "actuator 1, 2, 3 (from mid-stroke)", 3, false},
+    {"rho_m", "m", "actuator 1, 2, 3 (from mid-stroke)", 3, false},
+    {"err_m", "m", "actuator 1, 2, 3", 3, false},
+    {"force_N", "N", "actuator 1, 2, 3", 3, false},
+    {"tau_ff_N", "N", "actuator 1, 2, 3", 3, false},
+    {"rhodot_mps", "m/s", "actuator 1, 2, 3", 3, false},
+    {"xddot_mps2", "m/s^2", NULL, 1, false},
+    {"yddot_mps2", "m/s^2", NULL, 1, false},
+    {"thetaddot_radps2", "rad/s^2", NULL, 1, false},
+    {"x_m", "m", NULL, 1, false},
+    {"y_m", "m", NULL, 1, false},
+    {"theta_rad", "rad", NULL, 1, false},
+    {"late_us", "us", NULL, 1, false},
+};
+
+static const tsc__h5_layout tsc__h5_samples = {
+    "trishake samples 1: one dataset per quantity, SI", 8, tsc__h5_samples_ds};
+static const tsc__h5_layout tsc__h5_measured = {
+    "trishake measured 1: what the table measured, one dataset per quantity, SI",
+    TSC__H5_M_COUNT, tsc__h5_measured_ds};
+
 struct tsc__h5 {
-  hid_t file, ds[TSC__H5_NDS];
-  double col[TSC__H5_NDS][TSC__H5_CHUNK * 3];
-  size_t n_buf;       /* rows in col */
-  uint64_t n_written; /* rows in the file */
+  const tsc__h5_layout *lay;
+  hid_t file, ds[TSC__H5_MAX_DS];
+  void *col[TSC__H5_MAX_DS]; /* one chunk of rows each: width x 8 bytes a row */
+  size_t n_buf;              /* rows in col */
+  uint64_t n_written;        /* rows in the file */
   bool failed;
 };
 
@@ -68,8 +104,8 @@ static int tsc__h5_doubles(hid_t obj, const char *name, const double *v, hsize_t
   return tsc__h5_numbers(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, n);
 }
 
-static int tsc__h5_meta(hid_t f, const tsc_file_meta *m) {
-  int rc = tsc__h5_text(f, "format", "trishake samples 1: one dataset per quantity, SI");
+static int tsc__h5_meta(hid_t f, const char *format, const tsc_file_meta *m) {
+  int rc = tsc__h5_text(f, "format", format);
   rc |= tsc__h5_text(f, "program", m->program);
   rc |= tsc__h5_text(f, "version", m->version);
   rc |= tsc__h5_text(f, "robot", m->robot_json);
@@ -88,17 +124,18 @@ static int tsc__h5_meta(hid_t f, const tsc_file_meta *m) {
 }
 
 static int tsc__h5_dataset(struct tsc__h5 *h, int i, bool compress, uint64_t n_expected) {
-  const int rank = tsc__h5_ds[i].width == 1 ? 1 : 2;
+  const tsc__h5_col *c = &h->lay->ds[i];
+  const int rank = c->width == 1 ? 1 : 2;
   const hsize_t rows = n_expected > 0 && n_expected < TSC__H5_CHUNK ? n_expected : TSC__H5_CHUNK;
   const hsize_t dims[2] = {0, 3}, maxdims[2] = {H5S_UNLIMITED, 3}, chunk[2] = {rows, 3};
   hid_t sp = H5Screate_simple(rank, dims, maxdims), pl = H5Pcreate(H5P_DATASET_CREATE);
   int rc = -1;
   if (sp >= 0 && pl >= 0 && H5Pset_chunk(pl, rank, chunk) >= 0 &&
       (!compress || (H5Pset_shuffle(pl) >= 0 && H5Pset_deflate(pl, 4) >= 0))) {
-    h->ds[i] = H5Dcreate2(h->file, tsc__h5_ds[i].name, H5T_IEEE_F64LE, sp, H5P_DEFAULT, pl,
-                          H5P_DEFAULT);
-    if (h->ds[i] >= 0 && tsc__h5_text(h->ds[i], "units", tsc__h5_ds[i].units) == 0 &&
-        tsc__h5_text(h->ds[i], "columns", tsc__h5_ds[i].columns) == 0)
+    h->ds[i] = H5Dcreate2(h->file, c->name, c->u64 ? H5T_STD_U64LE : H5T_IEEE_F64LE, sp,
+                          H5P_DEFAULT, pl, H5P_DEFAULT);
+    if (h->ds[i] >= 0 && tsc__h5_text(h->ds[i], "units", c->units) == 0 &&
+        tsc__h5_text(h->ds[i], "columns", c->columns) == 0)
       rc = 0;
   }
   if (pl >= 0) H5Pclose(pl);
@@ -106,21 +143,24 @@ static int tsc__h5_dataset(struct tsc__h5 *h, int i, bool compress, uint64_t n_e
   return rc;
 }
 
-struct tsc__h5 *tsc__h5_create(const char *path, bool compress, const tsc_file_meta *meta) {
+static struct tsc__h5 *tsc__h5_open(const tsc__h5_layout *lay, const char *path, bool compress,
+                                    const tsc_file_meta *meta) {
   /* Before anything else initialises the library: HDF5 1.10's exit
    * handler closes files again, and crashes on one whose close failed
    * (a full disk). */
   (void)H5dont_atexit();
   (void)H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* errors are ours to report, once */
-  struct tsc__h5 *h = malloc(sizeof *h);
+  struct tsc__h5 *h = calloc(1, sizeof *h);
   if (!h) return NULL;
-  h->n_buf = 0;
-  h->n_written = 0;
-  h->failed = false;
-  for (int i = 0; i < TSC__H5_NDS; i++) h->ds[i] = H5I_INVALID_HID;
-  h->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  bool ok = h->file >= 0 && tsc__h5_meta(h->file, meta) == 0;
-  for (int i = 0; i < TSC__H5_NDS && ok; i++) ok = tsc__h5_dataset(h, i, compress, meta->n_samples) == 0;
+  h->lay = lay;
+  for (int i = 0; i < TSC__H5_MAX_DS; i++) h->ds[i] = H5I_INVALID_HID;
+  bool ok = true;
+  for (int i = 0; i < lay->n_ds && ok; i++)
+    ok = (h->col[i] = malloc((size_t)TSC__H5_CHUNK * (size_t)lay->ds[i].width * 8)) != NULL;
+  h->file = ok ? H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT) : H5I_INVALID_HID;
+  ok = h->file >= 0 && tsc__h5_meta(h->file, lay->format, meta) == 0;
+  for (int i = 0; i < lay->n_ds && ok; i++)
+    ok = tsc__h5_dataset(h, i, compress, meta->n_samples) == 0;
   if (!ok) {
     h->failed = true;
     (void)tsc__h5_close(h, NULL, false);
@@ -129,18 +169,29 @@ struct tsc__h5 *tsc__h5_create(const char *path, bool compress, const tsc_file_m
   return h;
 }
 
+struct tsc__h5 *tsc__h5_create(const char *path, bool compress, const tsc_file_meta *meta) {
+  return tsc__h5_open(&tsc__h5_samples, path, compress, meta);
+}
+
+struct tsc__h5 *tsc__h5_create_measured(const char *path, bool compress,
+                                        const tsc_file_meta *meta) {
+  return tsc__h5_open(&tsc__h5_measured, path, compress, meta);
+}
+
 /* Writes the gathered rows at the end of each dataset. */
 static int tsc__h5_flush(struct tsc__h5 *h) {
   if (h->n_buf == 0 || h->failed) return h->failed ? -1 : 0;
-  for (int i = 0; i < TSC__H5_NDS && !h->failed; i++) {
-    const int rank = tsc__h5_ds[i].width == 1 ? 1 : 2;
+  for (int i = 0; i < h->lay->n_ds && !h->failed; i++) {
+    const tsc__h5_col *c = &h->lay->ds[i];
+    const int rank = c->width == 1 ? 1 : 2;
     const hsize_t start[2] = {h->n_written, 0}, count[2] = {h->n_buf, 3},
                   size[2] = {h->n_written + h->n_buf, 3};
     hid_t fs = H5I_INVALID_HID, ms = H5I_INVALID_HID;
     h->failed = H5Dset_extent(h->ds[i], size) < 0 || (fs = H5Dget_space(h->ds[i])) < 0 ||
                 H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL) < 0 ||
                 (ms = H5Screate_simple(rank, count, NULL)) < 0 ||
-                H5Dwrite(h->ds[i], H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, h->col[i]) < 0;
+                H5Dwrite(h->ds[i], c->u64 ? H5T_NATIVE_UINT64 : H5T_NATIVE_DOUBLE, ms, fs,
+                         H5P_DEFAULT, h->col[i]) < 0;
     if (ms >= 0) H5Sclose(ms);
     if (fs >= 0) H5Sclose(fs);
   }
@@ -149,20 +200,44 @@ static int tsc__h5_flush(struct tsc__h5 *h) {
   return h->failed ? -1 : 0;
 }
 
+double *tsc__h5_cell(struct tsc__h5 *h, int ds) {
+  return (double *)h->col[ds] + (size_t)h->lay->ds[ds].width * h->n_buf;
+}
+
+uint64_t *tsc__h5_cell_u64(struct tsc__h5 *h, int ds) {
+  return (uint64_t *)h->col[ds] + (size_t)h->lay->ds[ds].width * h->n_buf;
+}
+
+int tsc__h5_row_done(struct tsc__h5 *h) {
+  if (h->failed) return -1;
+  return ++h->n_buf == TSC__H5_CHUNK ? tsc__h5_flush(h) : 0;
+}
+
 int tsc__h5_write(struct tsc__h5 *h, const tsk_sample *s, size_t n) {
   for (size_t k = 0; k < n && !h->failed; k++) {
     const tsk_sample *x = &s[k];
-    const size_t r = h->n_buf;
-    h->col[0][r] = x->t_s;
-    h->col[1][r] = x->p[TSK_AXIS_X];
-    h->col[2][r] = x->p[TSK_AXIS_Y];
-    h->col[3][r] = x->p[TSK_AXIS_THETA];
-    memcpy(&h->col[4][3 * r], x->rho_m, sizeof x->rho_m);
-    memcpy(&h->col[5][3 * r], x->rhodot_mps, sizeof x->rhodot_mps);
-    memcpy(&h->col[6][3 * r], x->rhoddot_mps2, sizeof x->rhoddot_mps2);
-    memcpy(&h->col[7][3 * r], x->tau_N, sizeof x->tau_N);
-    if (++h->n_buf == TSC__H5_CHUNK && tsc__h5_flush(h) != 0) return -1;
+    *tsc__h5_cell(h, 0) = x->t_s;
+    *tsc__h5_cell(h, 1) = x->p[TSK_AXIS_X];
+    *tsc__h5_cell(h, 2) = x->p[TSK_AXIS_Y];
+    *tsc__h5_cell(h, 3) = x->p[TSK_AXIS_THETA];
+    memcpy(tsc__h5_cell(h, 4), x->rho_m, sizeof x->rho_m);
+    memcpy(tsc__h5_cell(h, 5), x->rhodot_mps, sizeof x->rhodot_mps);
+    memcpy(tsc__h5_cell(h, 6), x->rhoddot_mps2, sizeof x->rhoddot_mps2);
+    memcpy(tsc__h5_cell(h, 7), x->tau_N, sizeof x->tau_N);
+    if (tsc__h5_row_done(h) != 0) return -1;
   }
+  return h->failed ? -1 : 0;
+}
+
+int tsc__h5_attr_doubles(struct tsc__h5 *h, const char *name, const double *v, size_t n) {
+  if (h->failed || tsc__h5_doubles(h->file, name, v, n) != 0) h->failed = true;
+  return h->failed ? -1 : 0;
+}
+
+int tsc__h5_attr_u64(struct tsc__h5 *h, const char *name, uint64_t v) {
+  if (h->failed ||
+      tsc__h5_numbers(h->file, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &v, 1) != 0)
+    h->failed = true;
   return h->failed ? -1 : 0;
 }
 
@@ -194,11 +269,12 @@ int tsc__h5_close(struct tsc__h5 *h, const tsk_summary *summary, bool complete) 
                 tsc__h5_numbers(h->file, "complete", H5T_STD_U8LE, H5T_NATIVE_UINT8, &done, 1) ||
                 (summary && tsc__h5_summary(h->file, summary) != 0);
   }
-  for (int i = 0; i < TSC__H5_NDS; i++)
+  for (int i = 0; i < h->lay->n_ds; i++)
     if (h->ds[i] >= 0 && H5Dclose(h->ds[i]) < 0) h->failed = true;
   /* Closing writes what HDF5 still holds (a full disk may show only here). */
   if (h->file >= 0 && H5Fclose(h->file) < 0) h->failed = true;
   const int rc = h->failed ? -1 : 0;
+  for (int i = 0; i < h->lay->n_ds; i++) free(h->col[i]);
   free(h);
   return rc;
 }

@@ -1,6 +1,9 @@
-/* The measured CSV of a run (trishake/measured.h). */
+/* What the table measured in a run, as CSV or HDF5 (trishake/measured.h). */
 #include "trishake/measured.h"
 
+#include "client_internal.h"
+
+#include <errno.h>
 #include <inttypes.h>
 #include <math.h>
 #include <stdlib.h>
@@ -18,7 +21,10 @@ typedef struct pending {
 } pending;
 
 struct tsc_measured {
-  FILE *f;
+  FILE *f;              /* CSV rows, NULL for HDF5 */
+  struct tsc__h5 *h5;   /* HDF5 rows, NULL for CSV */
+  tsc_output out;       /* the file, when opened by name (owned) */
+  bool owns_out;
   double rate_hz;
   /* Commands of samples cmd_base .. cmd_base + cmd_n - 1 (rho, 3 each). */
   double *cmd;
@@ -33,6 +39,10 @@ struct tsc_measured {
 
 static void fail(char *err, size_t size, const char *what) { snprintf(err, size, "%s", what); }
 
+static const char *write_failed(const tsc_measured *m) {
+  return m->h5 ? "writing the measured HDF5 file failed" : "writing the measured CSV failed";
+}
+
 tsc_measured *tsc_measured_open(FILE *f, double rate_hz, char *err, size_t err_size) {
   tsc_measured *m = calloc(1, sizeof *m);
   if (!m) {
@@ -41,7 +51,7 @@ tsc_measured *tsc_measured_open(FILE *f, double rate_hz, char *err, size_t err_s
   }
   m->f = f;
   m->rate_hz = rate_hz;
-  if (fputs(TSC_MEASURED_CSV_HEADER, f) == EOF) {
+  if (f && fputs(TSC_MEASURED_CSV_HEADER, f) == EOF) {
     fail(err, err_size, "writing the measured CSV failed");
     free(m);
     return NULL;
@@ -49,10 +59,67 @@ tsc_measured *tsc_measured_open(FILE *f, double rate_hz, char *err, size_t err_s
   return m;
 }
 
-/* Sample k's row; cmd NULL: rho_cmd = rho + err (no command of it came). */
-static int write_row(tsc_measured *m, uint64_t k, const double *cmd, const double *rho,
-                     const double *rhodot, const double *force, const double *tau_ff,
-                     const double *error, const double *pose, const double *accel, double late) {
+int tsc_measured_open_file(tsc_measured **out, const char *path, tsc_format format,
+                           bool compress, const tsc_file_meta *meta, double rate_hz, char *err,
+                           size_t err_size) {
+  *out = NULL;
+  tsc_output o;
+  const int st = format == TSC_FORMAT_HDF5 ? tsc_output_open_file(&o, path, err, err_size)
+                                           : tsc_output_open(&o, path, err, err_size);
+  if (st != TSC_EXIT_OK) return st;
+  tsc_measured *m = tsc_measured_open(o.f, rate_hz, err, err_size);
+  if (!m) {
+    tsc_output_discard(&o);
+    return TSC_EXIT_ERROR;
+  }
+  m->out = o;
+  m->owns_out = true;
+  if (format == TSC_FORMAT_HDF5) {
+    const tsc_file_meta none = {0};
+    if (!(m->h5 = tsc__h5_create_measured(o.tmp_path, compress, meta ? meta : &none))) {
+      const int e = errno;
+      (void)snprintf(err, err_size, "%s: cannot create the HDF5 file%s%s", o.tmp_path,
+                     e ? ": " : "", e ? strerror(e) : "");
+      tsc_measured_free(m);
+      return TSC_EXIT_ERROR;
+    }
+  }
+  *out = m;
+  return TSC_EXIT_OK;
+}
+
+const char *tsc_measured_name(const tsc_measured *m) {
+  return m->owns_out ? tsc_output_name(&m->out) : "the stream";
+}
+
+/* Sample k's row into the HDF5 chunks: the same doubles as the CSV's. */
+static int h5_row(tsc_measured *m, uint64_t k, const double *cmd, const double *rho,
+                  const double *rhodot, const double *force, const double *tau_ff,
+                  const double *error, const double *pose, const double *accel, double late) {
+  struct tsc__h5 *h = m->h5;
+  *tsc__h5_cell(h, TSC__H5_M_T) = (double)k / m->rate_hz;
+  *tsc__h5_cell_u64(h, TSC__H5_M_SAMPLE) = k;
+  double *c = tsc__h5_cell(h, TSC__H5_M_RHO_CMD);
+  for (int j = 0; j < 3; j++) c[j] = cmd ? cmd[j] : rho[j] + error[j];
+  memcpy(tsc__h5_cell(h, TSC__H5_M_RHO), rho, 3 * sizeof *rho);
+  memcpy(tsc__h5_cell(h, TSC__H5_M_ERR), error, 3 * sizeof *error);
+  memcpy(tsc__h5_cell(h, TSC__H5_M_FORCE), force, 3 * sizeof *force);
+  memcpy(tsc__h5_cell(h, TSC__H5_M_TAU_FF), tau_ff, 3 * sizeof *tau_ff);
+  memcpy(tsc__h5_cell(h, TSC__H5_M_RHODOT), rhodot, 3 * sizeof *rhodot);
+  *tsc__h5_cell(h, TSC__H5_M_XDDOT) = accel[1];
+  *tsc__h5_cell(h, TSC__H5_M_YDDOT) = accel[2];
+  *tsc__h5_cell(h, TSC__H5_M_THETADDOT) = accel[0];
+  *tsc__h5_cell(h, TSC__H5_M_X) = pose[1];
+  *tsc__h5_cell(h, TSC__H5_M_Y) = pose[2];
+  *tsc__h5_cell(h, TSC__H5_M_THETA) = pose[0];
+  *tsc__h5_cell(h, TSC__H5_M_LATE) = late;
+  return tsc__h5_row_done(h);
+}
+
+/* Sample k's row as CSV. */
+static int csv_row(tsc_measured *m, uint64_t k, const double *cmd, const double *rho,
+                   const double *rhodot, const double *force, const double *tau_ff,
+                   const double *error, const double *pose, const double *accel, double late) {
   tsc_csv_row r;
   tsc_csv_row_begin(&r, m->f);
   tsc_csv_double(&r, (double)k / m->rate_hz);
@@ -69,7 +136,16 @@ static int write_row(tsc_measured *m, uint64_t k, const double *cmd, const doubl
   tsc_csv_double(&r, pose[2]);
   tsc_csv_double(&r, pose[0]);
   tsc_csv_double(&r, late);
-  if (tsc_csv_row_end(&r) != 0) return -1;
+  return tsc_csv_row_end(&r);
+}
+
+/* Sample k's row; cmd NULL: rho_cmd = rho + err (no command of it came). */
+static int write_row(tsc_measured *m, uint64_t k, const double *cmd, const double *rho,
+                     const double *rhodot, const double *force, const double *tau_ff,
+                     const double *error, const double *pose, const double *accel, double late) {
+  if ((m->h5 ? h5_row : csv_row)(m, k, cmd, rho, rhodot, force, tau_ff, error, pose, accel,
+                                 late) != 0)
+    return -1;
   for (int j = 0; j < 3; j++) {
     m->err_sumsq[j] += error[j] * error[j];
     if (fabs(error[j]) > m->st.err_peak_m[j]) m->st.err_peak_m[j] = fabs(error[j]);
@@ -135,7 +211,7 @@ int tsc_measured_commands(tsc_measured *m, const tsk_sample *s, size_t n, char *
   m->cmd_n += n;
   m->cmd_received += n;
   if (flush(m) != 0) {
-    fail(err, err_size, "writing the measured CSV failed");
+    fail(err, err_size, write_failed(m));
     return -1;
   }
   return 0;
@@ -208,7 +284,7 @@ int tsc_measured_feedback(tsc_measured *m, const tsc_feedback_view *b, char *not
     m->head = p;
   m->tail = p;
   if (flush(m) != 0) {
-    snprintf(note, note_size, "writing the measured CSV failed");
+    snprintf(note, note_size, "%s", write_failed(m));
     return -1;
   }
   return said;
@@ -219,15 +295,15 @@ int tsc_measured_finish(tsc_measured *m, tsc_measured_stats *st, char *err, size
   while (m->head) {
     pending *p = m->head;
     if (rc == 0 && write_block(m, p) != 0) {
-      fail(err, err_size, "writing the measured CSV failed");
+      fail(err, err_size, write_failed(m));
       rc = -1;
     }
     m->head = p->next;
     free(p);
   }
   m->tail = NULL;
-  if (rc == 0 && fflush(m->f) != 0) {
-    fail(err, err_size, "writing the measured CSV failed");
+  if (rc == 0 && m->f && fflush(m->f) != 0) {
+    fail(err, err_size, write_failed(m));
     rc = -1;
   }
   for (int j = 0; j < 3 && m->st.rows > 0; j++)
@@ -236,8 +312,41 @@ int tsc_measured_finish(tsc_measured *m, tsc_measured_stats *st, char *err, size
   return rc;
 }
 
+/* The stats as attributes of the HDF5 file, then its n_samples and
+ * complete (the table's last block came, none missing). */
+static int h5_complete(tsc_measured *m) {
+  const tsc_measured_stats *s = &m->st;
+  int rc = tsc__h5_attr_u64(m->h5, "gap_blocks", s->gap_blocks);
+  rc |= tsc__h5_attr_u64(m->h5, "gap_samples", s->gap_samples);
+  rc |= tsc__h5_attr_u64(m->h5, "from_error", s->from_error);
+  rc |= tsc__h5_attr_u64(m->h5, "ignored_blocks", s->ignored_blocks);
+  rc |= tsc__h5_attr_u64(m->h5, "last_seen", s->last_seen ? 1 : 0);
+  rc |= tsc__h5_attr_doubles(m->h5, "err_rms_m", s->err_rms_m, 3);
+  rc |= tsc__h5_attr_doubles(m->h5, "err_peak_m", s->err_peak_m, 3);
+  rc |= tsc__h5_attr_doubles(m->h5, "accel_peak_mps2", &s->accel_peak_mps2, 1);
+  rc |= tsc__h5_close(m->h5, NULL, s->last_seen && s->gap_blocks == 0);
+  m->h5 = NULL;
+  return rc ? -1 : 0;
+}
+
+int tsc_measured_commit(tsc_measured *m, char *err, size_t err_size) {
+  if (!m->owns_out) return TSC_EXIT_OK;
+  if (m->h5 && h5_complete(m) != 0) {
+    const int e = errno;
+    (void)snprintf(err, err_size, "%s: writing the HDF5 file failed%s%s", m->out.tmp_path,
+                   e ? ": " : "", e ? strerror(e) : "");
+    tsc_output_discard(&m->out);
+    m->owns_out = false;
+    return TSC_EXIT_ERROR;
+  }
+  m->owns_out = false;
+  return tsc_output_commit(&m->out, err, err_size);
+}
+
 void tsc_measured_free(tsc_measured *m) {
   if (!m) return;
+  if (m->h5) (void)tsc__h5_close(m->h5, NULL, false);
+  if (m->owns_out) tsc_output_discard(&m->out);
   while (m->head) {
     pending *p = m->head;
     m->head = p->next;

@@ -1,9 +1,13 @@
-/* What a table measured, as CSV (`trishake submit --mode run --measured
- * FILE`): one row per executed sample, in sample order, from the run's
+/* What a table measured, as CSV or HDF5 (`trishake submit --mode run
+ * --measured FILE`, a replay's measured file): one row per executed sample, in sample order, from the run's
  * FeedbackBlocks, with the command of the same sample beside it (from the
  * CommandBlocks the submitter receives anyway). Every double as the
  * shortest decimal strtod reads back to the same bits (tsc_csv_double),
- * SI, t_s = sample / rate_hz as `trishake predict` computes it.
+ * SI, t_s = sample / rate_hz as `trishake predict` computes it. As HDF5:
+ * one dataset per quantity named as the CSV's columns grouped by actuator
+ * (t_s, sample, rho_cmd_m [n,3], rho_m, err_m, force_N, tau_ff_N,
+ * rhodot_mps, xddot_mps2, yddot_mps2, thetaddot_radps2, x_m, y_m,
+ * theta_rad, late_us), the same doubles, the stats as file attributes.
  *
  * Blocks are numbered (block_seq 0, 1, ...): a block that never came is a
  * gap, said in a note and counted, never dropped in silence; a block that
@@ -16,6 +20,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "trishake/client.h"
 #include "trishake/model.h"
 
 #ifdef __cplusplus
@@ -57,9 +62,20 @@ typedef struct tsc_measured_stats {
   double accel_peak_mps2;   /* peak |(xddot, yddot)|: the platform's horizontal acceleration */
 } tsc_measured_stats;
 
-/* Writes the header to `f` (kept open by the caller). Returns NULL with
- * `err` on a write error or out of memory; rate_hz > 0. */
+/* CSV into a stream: writes the header to `f` (not NULL, kept open and
+ * closed by the caller; commit does nothing). Returns NULL with `err` on a
+ * write error or out of memory; rate_hz > 0. */
 tsc_measured *tsc_measured_open(FILE *f, double rate_hz, char *err, size_t err_size);
+
+/* A file the writer owns, atomic as tsc_output: written into PATH.tmp,
+ * renamed to PATH by tsc_measured_commit, removed by tsc_measured_free
+ * without a commit. `path` "-" is stdout (CSV only). HDF5 takes `meta` (may
+ * be NULL) as the samples' file does, and `compress`. Returns TSC_EXIT_OK
+ * with *m, TSC_EXIT_USAGE (hdf5 to stdout or a device) or TSC_EXIT_ERROR,
+ * with err, *m NULL. */
+int tsc_measured_open_file(tsc_measured **m, const char *path, tsc_format format,
+                           bool compress, const tsc_file_meta *meta, double rate_hz, char *err,
+                           size_t err_size);
 
 /* The commands of the next n samples, in sample order from sample 0 (what
  * tsdc_callbacks.rows delivers). Returns 0, or -1 with err (a write error,
@@ -76,9 +92,21 @@ int tsc_measured_feedback(tsc_measured *m, const tsc_feedback_view *b, char *not
 
 /* Writes what still waits for its commands (rho_cmd = rho + err then,
  * counted in from_error) and fills *st. Returns 0, or -1 with err on a
- * write error. The stream is the caller's to close. */
+ * write error. A stream is the caller's to close. */
 int tsc_measured_finish(tsc_measured *m, tsc_measured_stats *st, char *err, size_t err_size);
 
+/* After finish, a file of tsc_measured_open_file: HDF5 gets the stats as
+ * attributes (gap_blocks, gap_samples, from_error, ignored_blocks,
+ * last_seen, err_rms_m, err_peak_m, accel_peak_mps2), n_samples and
+ * complete (1: the last block came and none was missing); then PATH.tmp
+ * becomes PATH. Returns TSC_EXIT_OK, or TSC_EXIT_ERROR with err (the file
+ * removed). */
+int tsc_measured_commit(tsc_measured *m, char *err, size_t err_size);
+
+/* "stdout" or PATH of tsc_measured_open_file ("the stream" otherwise). */
+const char *tsc_measured_name(const tsc_measured *m);
+
+/* Releases m; an uncommitted file is removed. */
 void tsc_measured_free(tsc_measured *m);
 
 #ifdef __cplusplus
