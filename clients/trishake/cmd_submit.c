@@ -153,6 +153,11 @@ static int parse(opts *o, int argc, char **argv) {
     tsc_cli_error(cmd, "--measured -: stdout already takes the samples; give --out FILE");
     return TSC_EXIT_USAGE;
   }
+  if (o->measured_path && strcmp(o->measured_path, "-") == 0 &&
+      tsc_format_for(&o->format, o->measured_path) == TSC_FORMAT_HDF5) {
+    tsc_cli_error(cmd, "--measured -: an HDF5 file cannot go to stdout; give --measured FILE");
+    return TSC_EXIT_USAGE;
+  }
   if (o->measured_path && o->out_path && strcmp(o->measured_path, o->out_path) == 0) {
     tsc_cli_error(cmd, "--measured and --out name the same file");
     return TSC_EXIT_USAGE;
@@ -327,27 +332,26 @@ static int keep_partial(tsc_sample_file *out, const sink *k, const tsdc_submit_r
 /* --measured: writes what still waits, says what was written and what
  * was missing, keeps the file when the table executed anything. Returns
  * 0, or -1 when the file could not be written (said). */
-static int finish_measured(sink *k, tsc_output *mo, const tsdc_submit_result *res) {
+static int finish_measured(sink *k, const tsdc_submit_result *res) {
   tsc_measured_stats st;
   char err[512];
-  const int rc = tsc_measured_finish(k->measured, &st, err, sizeof err);
-  tsc_measured_free(k->measured);
-  k->measured = NULL;
-  if (rc != 0 || k->measured_failed) {
+  int rc = tsc_measured_finish(k->measured, &st, err, sizeof err);
+  if (rc != 0 || k->measured_failed || st.rows == 0) {
+    tsc_measured_free(k->measured); /* removes the file */
+    k->measured = NULL;
     if (rc != 0) say(k, "--measured", err);
-    tsc_output_discard(mo);
-    return -1;
-  }
-  if (st.rows == 0) {
-    tsc_output_discard(mo);
-    say(k, res->request_id,
-        "no feedback from a table (none on the bench, or the daemon runs --table none): no "
-        "measured file written");
-    return 0;
+    if (rc == 0 && !k->measured_failed)
+      say(k, res->request_id,
+          "no feedback from a table (none on the bench, or the daemon runs --table none): no "
+          "measured file written");
+    return rc != 0 || k->measured_failed ? -1 : 0;
   }
   char where[1024];
-  snprintf(where, sizeof where, "%s", tsc_output_name(mo));
-  if (tsc_output_commit(mo, err, sizeof err) != TSC_EXIT_OK) {
+  snprintf(where, sizeof where, "%s", tsc_measured_name(k->measured));
+  rc = tsc_measured_commit(k->measured, err, sizeof err);
+  tsc_measured_free(k->measured);
+  k->measured = NULL;
+  if (rc != TSC_EXIT_OK) {
     say(k, "--measured", err);
     return -1;
   }
@@ -444,14 +448,10 @@ static int submit(opts *o, tsc_profile_view *v, tsr_record *disp) {
             .state = "SUBMITTED",
             .limits = info.limits};
   tsk_summary_init(&k.summary);
-  tsc_output measured_out = {0};
   if (o->measured_path) {
-    st = tsc_output_open(&measured_out, o->measured_path, err, sizeof err);
-    if (st == TSC_EXIT_OK &&
-        !(k.measured = tsc_measured_open(measured_out.f, v->rate_hz, err, sizeof err))) {
-      tsc_output_discard(&measured_out);
-      st = TSC_EXIT_ERROR;
-    }
+    st = tsc_measured_open_file(&k.measured, o->measured_path,
+                                tsc_format_for(&o->format, o->measured_path),
+                                o->format.compress, &meta, v->rate_hz, err, sizeof err);
     if (st != TSC_EXIT_OK) {
       tsc_cli_error(cmd, "--measured: %s", err);
       tsc_sample_file_discard(&out);
@@ -486,7 +486,7 @@ static int submit(opts *o, tsc_profile_view *v, tsr_record *disp) {
   tsc_record_motion_free(&motion);
   /* What the table measured is kept whatever the end: a fault's feedback,
    * up to the stop, is what the engineer needs to see. */
-  const bool measured_bad = k.measured && finish_measured(&k, &measured_out, &res) != 0;
+  const bool measured_bad = k.measured && finish_measured(&k, &res) != 0;
   if ((o->measured_path || res.summary.measured_samples > 0) && !measured_bad)
     (void)tsc_tracking_print(stderr, "", &(tsc_tracking){
         .measured_samples = res.summary.measured_samples,
