@@ -57,6 +57,7 @@ typedef struct tsc_replay_result {
   uint64_t samples; /* received */
   bool have_csv, have_plots; /* the results file and the PNGs were written */
   const char *results_file;  /* "results.csv" or "results.h5" */
+  const char *measured_file; /* "measured.csv" or "measured.h5" (a run) */
   bool have_peaks;
   double peak_rho_m[3], peak_rhodot_mps[3], peak_tau_N[3];
   bool pass;
@@ -64,7 +65,7 @@ typedef struct tsc_replay_result {
   /* To reproduce the line: */
   bool have_motion;               /* the record was scaled: the peaks below hold */
   double pga_mps2, pgv_mps, pgd_m; /* the played record's peak |a|, |v|, |x| (x, y) */
-  /* A run its table measured (measured.csv has every executed sample): */
+  /* A run its table measured (measured_file has every executed sample): */
   bool have_tracking, have_measured_csv;
   double tracking_rms_m[3], tracking_peak_m[3]; /* of err = rho_cmd - rho per actuator */
   double achieved_pga_mps2; /* peak |(xddot, yddot)| the table measured */
@@ -143,15 +144,15 @@ bool tsc_replay_predicted_spectra(tsc_replay_spectra *sp, const tsc_record_motio
 
 /* ------------------------------------------------------------- measured */
 
-/* A run's measured side (replay_measured.c): measured.csv from the
+/* A run's measured side (replay_measured.c): measured.csv or .h5 from the
  * table's FeedbackBlocks, the tracking figures, the spectra of the
  * commanded and the achieved platform acceleration, and their pictures. */
 
 typedef struct tsc_replay_measured {
   tsc_replay_ctx *ctx;
   const char *name; /* the record, for messages */
-  tsc_output out;   /* DIR/measured.csv */
-  tsc_measured *writer;
+  tsc_measured *writer; /* DIR/measured.csv or .h5, its file */
+  bool hdf5;
   bool failed;      /* said on stderr; the writer takes no more */
   double *ach;      /* the measured (xddot, yddot) of sample k at [2k], [2k + 1] */
   size_t ach_n;     /* room for this many samples */
@@ -160,20 +161,22 @@ typedef struct tsc_replay_measured {
   tsc_replay_spectra spectra; /* [commanded, achieved] */
 } tsc_replay_measured;
 
-/* Opens DIR/measured.csv for a run of n_samples. Returns 0, or -1 with err. */
+/* Opens DIR/measured.csv (or measured.h5, HDF5 with `compress` and
+ * `meta`) for a run of n_samples. Returns 0, or -1 with err. */
 int tsc_replay_measured_open(tsc_replay_measured *m, tsc_replay_ctx *ctx, const char *name,
-                             const char *dir, size_t n_samples, double rate_hz, char *err,
-                             size_t err_size);
+                             const char *dir, size_t n_samples, tsc_format format, bool compress,
+                             const tsc_file_meta *meta, char *err, size_t err_size);
 /* The rows as they arrive (their commands), and each FeedbackBlock (the
  * feedback callback: non-zero stops the request, on a malformed block). */
 void tsc_replay_measured_commands(tsc_replay_measured *m, const tsk_sample *s, size_t n);
 int tsc_replay_measured_feedback(tsc_replay_measured *m, const trishake_FeedbackBlock *b);
-/* After the request: measured.csv kept when the table executed anything,
+/* After the request: the measured file kept when the table executed anything,
  * the tracking figures, PGAs and PSA ratios into r (s: the n commanded
  * rows); a gap fails the record. */
 void tsc_replay_measured_finish(tsc_replay_measured *m, const tsk_sample *s, size_t n,
                                 double rate_hz, tsc_replay_result *r);
-/* tracking.png and spectrum.png into dir, where their data holds. */
+/* tracking.png (from a measured CSV: gnuplot reads no HDF5) and
+ * spectrum.png into dir, where their data holds. */
 void tsc_replay_measured_plot(const tsc_replay_measured *m, const char *dir, const char *title,
                               tsc_replay_result *r);
 void tsc_replay_measured_free(tsc_replay_measured *m);

@@ -1,4 +1,4 @@
-/* A run's measured side in a replay (replay.h, "measured"): measured.csv,
+/* A run's measured side in a replay (replay.h, "measured"): measured.csv/.h5,
  * the tracking figures, the response spectra and their pictures. */
 #include "replay.h"
 
@@ -15,25 +15,23 @@ static void tsc__say(const tsc_replay_measured *m, const char *text) {
 }
 
 int tsc_replay_measured_open(tsc_replay_measured *m, tsc_replay_ctx *ctx, const char *name,
-                             const char *dir, size_t n_samples, double rate_hz, char *err,
-                             size_t err_size) {
+                             const char *dir, size_t n_samples, tsc_format format, bool compress,
+                             const tsc_file_meta *meta, char *err, size_t err_size) {
   memset(m, 0, sizeof *m);
   m->ctx = ctx;
   m->name = name;
+  m->hdf5 = format == TSC_FORMAT_HDF5;
   char path[4200];
-  (void)snprintf(path, sizeof path, "%s/measured.csv", dir);
+  (void)snprintf(path, sizeof path, "%s/measured.%s", dir, m->hdf5 ? "h5" : "csv");
   m->ach_n = n_samples;
   if (!(m->ach = calloc(2 * (n_samples ? n_samples : 1), sizeof *m->ach))) {
     (void)snprintf(err, err_size, "out of memory");
     return -1;
   }
-  if (tsc_output_open(&m->out, path, err, err_size) != TSC_EXIT_OK) {
+  if (tsc_measured_open_file(&m->writer, path, format, compress, meta, meta->rate_hz, err,
+                             err_size) != TSC_EXIT_OK) {
     free(m->ach);
-    return -1;
-  }
-  if (!(m->writer = tsc_measured_open(m->out.f, rate_hz, err, err_size))) {
-    tsc_output_discard(&m->out);
-    free(m->ach);
+    m->ach = NULL;
     return -1;
   }
   return 0;
@@ -67,11 +65,8 @@ int tsc_replay_measured_feedback(tsc_replay_measured *m, const trishake_Feedback
 }
 
 void tsc_replay_measured_free(tsc_replay_measured *m) {
-  if (m->writer) { /* not finished: the file goes too */
-    tsc_measured_free(m->writer);
-    tsc_output_discard(&m->out);
-    m->writer = NULL;
-  }
+  tsc_measured_free(m->writer); /* not finished: the file goes too */
+  m->writer = NULL;
   free(m->ach);
   m->ach = NULL;
 }
@@ -113,15 +108,17 @@ void tsc_replay_measured_finish(tsc_replay_measured *k, const tsk_sample *s, siz
   tsc_measured_stats st;
   char err[512];
   const int rc = tsc_measured_finish(k->writer, &st, err, sizeof err);
-  tsc_measured_free(k->writer);
-  k->writer = NULL;
   if (rc != 0 || k->failed || st.rows == 0) {
+    tsc_measured_free(k->writer); /* removes the file */
+    k->writer = NULL;
     if (rc != 0) tsc__say(k, err);
-    tsc_output_discard(&k->out);
-    if ((rc != 0 || k->failed) && r->pass) tsc_replay_fail(r, "measured.csv not written");
+    if ((rc != 0 || k->failed) && r->pass) tsc_replay_fail(r, "%s not written", r->measured_file);
     return;
   }
-  if (tsc_output_commit(&k->out, err, sizeof err) != TSC_EXIT_OK) {
+  const int commit = tsc_measured_commit(k->writer, err, sizeof err);
+  tsc_measured_free(k->writer);
+  k->writer = NULL;
+  if (commit != TSC_EXIT_OK) {
     tsc__say(k, err);
     if (r->pass) tsc_replay_fail(r, "%s", err);
     return;
@@ -141,7 +138,7 @@ void tsc_replay_measured_finish(tsc_replay_measured *k, const tsk_sample *s, siz
 void tsc_replay_measured_plot(const tsc_replay_measured *k, const char *dir, const char *title,
                               tsc_replay_result *r) {
   char path[4200], err[512];
-  if (r->have_measured_csv) {
+  if (r->have_measured_csv && !k->hdf5) {
     (void)snprintf(path, sizeof path, "%s/measured.csv", dir);
     r->have_tracking_plot = tsc_plot_tracking(dir, title, path, err, sizeof err) == 0;
     if (!r->have_tracking_plot && r->pass) tsc_replay_fail(r, "%s", err);

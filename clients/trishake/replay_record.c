@@ -233,6 +233,7 @@ static int tsc__play(tsc_replay_ctx *ctx, const char *dir, const tsc_profile_vie
   const tsc_replay_opts *o = ctx->opts;
   const tsc_format format = tsc_format_for(&o->format, NULL);
   r->results_file = format == TSC_FORMAT_HDF5 ? "results.h5" : "results.csv";
+  r->measured_file = format == TSC_FORMAT_HDF5 ? "measured.h5" : "measured.csv";
   (void)snprintf(path, sizeof path, "%s/%s", dir, r->results_file);
   char robot_json[4096];
   tsc_cli_robot_json(&ctx->server.robot, robot_json, sizeof robot_json);
@@ -255,11 +256,11 @@ static int tsc__play(tsc_replay_ctx *ctx, const char *dir, const tsc_profile_vie
   /* A run: what its table measured, beside the results. */
   tsc_replay_measured meas;
   if (o->mode == trishake_MODE_RUN) {
-    if (tsc_replay_measured_open(&meas, ctx, r->record, dir, (size_t)v->n_samples, v->rate_hz, err,
-                                 sizeof err) != 0) {
+    if (tsc_replay_measured_open(&meas, ctx, r->record, dir, (size_t)v->n_samples, format,
+                                 o->format.compress, &meta, err, sizeof err) != 0) {
       tsc_sample_file_discard(&out);
       tsc_cli_doomed_file(NULL);
-      tsc_replay_fail(r, "measured.csv: %s", err);
+      tsc_replay_fail(r, "%s: %s", r->measured_file, err);
       return 0;
     }
     k.meas = &meas;
@@ -324,6 +325,7 @@ static int tsc__play(tsc_replay_ctx *ctx, const char *dir, const tsc_profile_vie
 static void tsc__result_init(const tsc_replay_ctx *ctx, size_t index, const char *path,
                              tsc_replay_result *r) {
   memset(r, 0, sizeof *r);
+  r->measured_file = "measured.csv";
   r->results_file = "results.csv"; /* bound_by stays NULL: not fitted (null in the report) */
   r->mode = ctx->opts->mode == trishake_MODE_RUN ? "run" : "predict";
   (void)snprintf(r->record, sizeof r->record, "%s", path);

@@ -139,7 +139,7 @@ static json_t *tsc__json_record(const tsc_replay_ctx *ctx, const tsc_replay_resu
       json_object_set_new(o, "plot_tracking", tsc__json_file(r, r->have_tracking_plot, "tracking.png")) ||
       json_object_set_new(o, "plot_spectrum", tsc__json_file(r, r->have_spectrum_plot, "spectrum.png")) ||
       json_object_set_new(o, "measured_csv",
-                          tsc__json_file(r, r->have_measured_csv, "measured.csv"))) {
+                          tsc__json_file(r, r->have_measured_csv, r->measured_file))) {
     json_decref(o);
     o = NULL;
   }
@@ -234,7 +234,7 @@ static int tsc__csv_row(FILE *f, const tsc_replay_ctx *ctx, const tsc_replay_res
   bad |= tsc__csv_num(f, r->have_tracking, r->target_pga_mps2);
   bad |= tsc__csv_num(f, r->have_psa_ratio, r->psa_ratio_min);
   bad |= tsc__csv_num(f, r->have_psa_ratio, r->psa_ratio_max);
-  bad |= tsc__csv_file(f, r, r->have_measured_csv, "measured.csv");
+  bad |= tsc__csv_file(f, r, r->have_measured_csv, r->measured_file);
   bad |= tsc__csv_file(f, r, r->have_tracking_plot, "tracking.png");
   bad |= tsc__csv_file(f, r, r->have_spectrum_plot, "spectrum.png");
   bad |= tsc__csv_num(f, r->have_psa_cmd_over_record, r->psa_cmd_over_record_min);
