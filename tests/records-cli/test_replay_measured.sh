@@ -52,6 +52,30 @@ PY
 echo "ok replay run with a table"
 stop_table tp
 
+# --format hdf5: measured.h5 beside results.h5, as many rows, named in the
+# report; no measured.csv, no tracking.png (drawn from a CSV only).
+start_answering_table tp --duration 60
+timeout 120 "$BIN/trishake" replay --domain "$DOMAIN" --mode run --rate 1000 --format hdf5 \
+  --out "$WORK/h5" "$WORK/run.AT2" 2>"$WORK/h5.err" || fail "replay (hdf5): exit $?: $(cat "$WORK/h5.err")"
+[ ! -e "$WORK/h5/01-run/measured.csv" ] || fail "measured.csv with --format hdf5"
+/usr/bin/python3 - "$WORK/h5" <<'PY' || fail "measured.h5: see above"
+import csv, json, sys, h5py
+d = sys.argv[1]
+row = list(csv.DictReader(open(d + "/report.csv", newline="")))[0]
+rec = json.load(open(d + "/report.json"))[0]
+assert row["measured_csv"] == "01-run/measured.h5" and rec["measured_csv"] == "01-run/measured.h5", row
+with h5py.File(d + "/01-run/results.h5", "r") as r, h5py.File(d + "/01-run/measured.h5", "r") as m:
+    n = r["t_s"].shape[0]
+    assert n > 1000 and m["t_s"].shape[0] == n and m["rho_cmd_m"].shape == (n, 3), (n, m["t_s"].shape)
+    assert m.attrs["program"] == "trishake replay" and int(m.attrs["complete"]) == 1
+    assert (m["rho_cmd_m"][:] == r["rho_m"][:]).all(), "rho_cmd is not results.h5's rho"
+    assert abs(float(m.attrs["err_peak_m"][1]) - 2e-6) < 1e-15, m.attrs["err_peak_m"]
+assert row["pass"] == "true", row["reason"]
+print("measured.h5: %d rows, rho_cmd = results.h5's rho" % n)
+PY
+echo "ok replay run --format hdf5"
+stop_table tp
+
 # A table whose platform moves half as hard as commanded: the spectra's
 # ratio is 0.5 at every period (the achieved acceleration is the commanded
 # one, a sample late, times 0.5). The constant acceleration above has its
