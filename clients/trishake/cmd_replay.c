@@ -40,6 +40,8 @@ static const char tsc__replay_help[] =
     "spectrum.png: a prediction's 5 %-damped response spectrum (0.02-2 s) of what it\n"
     "commands against the scaled record's (psa_cmd_over_record_min and _max), a run's\n"
     "of what its table achieved against what it commanded (psa_ratio_min and _max).\n"
+    "A run adds measured.csv (measured.h5 with --format hdf5: as `trishake submit\n"
+    "--measured` writes it) and tracking.png (drawn from measured.csv only).\n"
     "\n"
     "Record options:\n"
     "  --record FILE     one more record (like a FILE argument)\n" TSC_RECORD_OPTIONS_HELP
@@ -51,7 +53,8 @@ static const char tsc__replay_help[] =
     "  --timeout S       per record (default: 30 + its duration)\n"
     "  -o, --out DIR     the report's directory (created; default ./" TSC_REPLAY_DEFAULT_DIR "); a\n"
     "                    previous report there is replaced whole, other files refuse it\n"
-    "  --format F        csv (default) or hdf5: each record's results file\n"
+    "  --format F        csv (default) or hdf5: each record's results file and a\n"
+    "                    run's measured file\n"
     "  --compress        HDF5: deflate the datasets\n"
     "  -h, --help        this help\n"
     "\n"
