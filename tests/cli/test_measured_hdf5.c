@@ -11,6 +11,8 @@
 #include <math.h>
 #include <unistd.h>
 
+#include "h5_attr.h"
+
 enum { BLOCK = 1000, NCOL = 27, N_CMD = 8000, RATE = 1000 };
 
 /* The CSV's column of each dataset's first value (TSC_MEASURED_CSV_HEADER). */
@@ -105,19 +107,6 @@ static size_t parse_csv(const char *text, double **out) {
   }
   *out = v;
   return n;
-}
-
-static char *text_attr(hid_t obj, const char *name) {
-  hid_t a = H5Aopen(obj, name, H5P_DEFAULT), t = H5Tcopy(H5T_C_S1);
-  assert_true(a >= 0);
-  assert_true(H5Tset_size(t, H5T_VARIABLE) >= 0 && H5Tset_cset(t, H5T_CSET_UTF8) >= 0);
-  char *v = NULL;
-  assert_true(H5Aread(a, t, &v) >= 0);
-  char *copy = strdup(v);
-  H5free_memory(v);
-  H5Tclose(t);
-  H5Aclose(a);
-  return copy;
 }
 
 static void number_attr(hid_t obj, const char *name, hid_t type, void *v) {

@@ -8,6 +8,8 @@
 
 #include <hdf5.h>
 
+#include "h5_attr.h"
+
 enum { NCOLS = 16 };
 
 static const char header[] =
@@ -29,22 +31,6 @@ static void run_ok(const char *const args[]) {
   if (r.status != 0) print_error("stderr: %s\n", r.err);
   assert_int_equal(r.status, 0);
   cli_result_free(&r);
-}
-
-/* A string attribute of obj (variable-length), malloc'd. */
-static char *text_attr(hid_t obj, const char *name) {
-  hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
-  assert_true(a >= 0);
-  hid_t t = H5Tcopy(H5T_C_S1);
-  H5Tset_size(t, H5T_VARIABLE);
-  H5Tset_cset(t, H5T_CSET_UTF8);
-  char *v = NULL;
-  assert_true(H5Aread(a, t, &v) >= 0);
-  char *copy = strdup(v);
-  H5free_memory(v);
-  H5Tclose(t);
-  H5Aclose(a);
-  return copy;
 }
 
 static double double_attr(hid_t obj, const char *name) {
