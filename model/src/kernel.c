@@ -12,7 +12,8 @@
  * block it falls in, so any cut of a profile into blocks gives the same
  * bits. The trajectory comes from the kernel's walk (kernel_walk.c), a
  * span of TSK__SPAN samples at a time, struct of arrays; samples are
- * written row by row (tsk_sample) straight into the caller's memory. */
+ * written straight into the caller's memory, row by row (tsk_sample) or
+ * as the wire's columns (tsk_columns). */
 #include "kernel_simd.h"
 
 #include <string.h>
@@ -263,6 +264,32 @@ static void store(const group *o, const tsk__span *sp, size_t g, int lo, int hi,
   }
 }
 
+/* Lanes lo .. hi - 1 of group g of sp into samples n .. of out. */
+static void store_columns(const group *o, const tsk__span *sp, size_t g, int lo, int hi,
+                          const tsk_columns *out, size_t n) {
+  double *p = out->p + 3 * n, *rho = out->rho_m + 3 * n, *u = out->rhodot_mps + 3 * n,
+         *ud = out->rhoddot_mps2 + 3 * n, *tau = out->tau_N + 3 * n;
+  for (int i = lo; i < hi; i++, p += 3, rho += 3, u += 3, ud += 3, tau += 3)
+    TSK__UNROLL for (int j = 0; j < 3; j++) {
+      p[j] = sp->p[j][g][i];
+      rho[j] = o->rho[j][i];
+      u[j] = o->u[j][i];
+      ud[j] = o->ud[j][i];
+      tau[j] = o->tau[j][i];
+    }
+}
+
+/* One sample's row into sample n of out. */
+static void row_to_columns(const tsk_sample *x, const tsk_columns *out, size_t n) {
+  TSK__UNROLL for (int j = 0; j < 3; j++) {
+    out->p[3 * n + j] = x->p[j];
+    out->rho_m[3 * n + j] = x->rho_m[j];
+    out->rhodot_mps[3 * n + j] = x->rhodot_mps[j];
+    out->rhoddot_mps2[3 * n + j] = x->rhoddot_mps2[j];
+    out->tau_N[3 * n + j] = x->tau_N[j];
+  }
+}
+
 static inline int vany(M m) {
   long long r = 0;
   TSK__UNROLL for (int i = 0; i < W; i++) r |= m[i];
@@ -292,8 +319,11 @@ static int diagnose(const tsk_model *m, const tsk__span *sp, size_t g, int i,
   return tsk_diag_fail(diag, err, "t = %.9g s: %s", sp->t_s[g][i], why.msg);
 }
 
-int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz, uint64_t k0,
-                      size_t count, tsk_sample *out, tsk_summary *summary, tsk_diag *diag) {
+/* Both outputs' kernel: rows into out, columns into cols (at most one of
+ * them; neither: the summary only). */
+static int predict(const tsk_model *m, const tsk_profile *pr, double rate_hz, uint64_t k0,
+                   size_t count, tsk_sample *out, const tsk_columns *cols, tsk_summary *summary,
+                   tsk_diag *diag) {
   if (count == 0) return TSK_OK;
   const double end_s = tsk_profile_end_s(pr, rate_hz);
   /* the step into sample k0 needs sample k0 - 1, computed as any other
@@ -328,9 +358,11 @@ int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz,
       const int hi = last - kg < W ? (int)(last - kg) : W;
       const M valid = (kt >= vset((double)k0)) & (kt < vset((double)last));
       const M touch = summary ? touches(summary, &m->robot.limits, &o) : (M){0};
-      tsk_sample *dst = out ? out + (kg + (uint64_t)lo - k0) : NULL; /* lane lo's */
+      const size_t n_lo = (size_t)(kg + (uint64_t)lo - k0); /* lane lo's sample */
+      tsk_sample *dst = out ? out + n_lo : NULL;
       if (!vany((o.bad | touch) & valid)) {
         if (dst) store(&o, &sp, g, lo, hi, dst);
+        else if (cols) store_columns(&o, &sp, g, lo, hi, cols, n_lo);
         if (summary) summary->n_samples += (uint64_t)(hi - lo); /* all tsk_summary_add would do */
       } else {
         for (int i = lo; i < hi; i++) {
@@ -342,6 +374,7 @@ int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz,
           }
           tsk_sample one, *x = dst ? &dst[i - lo] : &one;
           store(&o, &sp, g, i, i + 1, x);
+          if (cols) row_to_columns(x, cols, n_lo + (size_t)(i - lo));
           if (!summary) continue;
           if (touch[i])
             tsk_summary_add(summary, &m->robot.limits, x);
@@ -354,6 +387,17 @@ int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz,
     }
   }
   return TSK_OK;
+}
+
+int tsk_predict_block(const tsk_model *m, const tsk_profile *pr, double rate_hz, uint64_t k0,
+                      size_t count, tsk_sample *out, tsk_summary *summary, tsk_diag *diag) {
+  return predict(m, pr, rate_hz, k0, count, out, NULL, summary, diag);
+}
+
+int tsk_predict_columns(const tsk_model *m, const tsk_profile *pr, double rate_hz, uint64_t k0,
+                        size_t count, const tsk_columns *out, tsk_summary *summary,
+                        tsk_diag *diag) {
+  return predict(m, pr, rate_hz, k0, count, NULL, out, summary, diag);
 }
 
 int tsk_pose_margins(const tsk_model *m, const double p[3], double cos_phi_a[3], double *cond_h,

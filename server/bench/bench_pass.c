@@ -75,6 +75,42 @@ int main(void) {
     printf("pass_us_%llu_one_thread: %.1f us\n", (unsigned long long)sizes[s], one[REPS / 2]);
     printf("pass_us_%llu_shared: %.1f us\n", (unsigned long long)sizes[s], shared[REPS / 2]);
   }
+  /* The daemon's long prediction (60 s at 10 kHz) with its samples kept,
+   * packed into wire blocks as delivery sends them: the pass plus the
+   * writing of 72 MB (touched once before, as the daemon's kept memory),
+   * beside the same pass keeping nothing, alternating; median of 11. */
+  {
+    enum { KEPT_REPS = 11 };
+    const uint64_t n = 600000;
+    double *packed = malloc((size_t)n * TSD_PACKED_DOUBLES * sizeof(double));
+    if (!packed)
+      return 1;
+    for (size_t i = 0; i < (size_t)n * TSD_PACKED_DOUBLES; i++)
+      packed[i] = 0.0;
+    tsd_plan plan;
+    tsd_plan_init(&plan, n, 200, 5000); /* the daemon's default block sizes */
+    r->n_samples = n;
+    r->profile.duration_s = (double)n / r->rate_hz;
+    srv->pass_pool = pool;
+    double kept[KEPT_REPS], bare[KEPT_REPS];
+    for (int i = 0; i < KEPT_REPS; i++)
+      for (int w = 0; w < 2; w++) {
+        tsd_verdict v;
+        sleep_s(0.002);
+        const double t0 = now_s();
+        if (tsd_predict_pass(srv, r, &plan, w ? packed : NULL, job, &v) != 0) {
+          fprintf(stderr, "bench-pass: the long pass failed\n");
+          return 1;
+        }
+        (w ? kept : bare)[i] = 1e3 * (now_s() - t0);
+      }
+    qsort(kept, KEPT_REPS, sizeof kept[0], cmp);
+    qsort(bare, KEPT_REPS, sizeof bare[0], cmp);
+    printf("pass_ms_600000_shared: %.2f ms (nothing kept)\n", bare[KEPT_REPS / 2]);
+    printf("pass_ms_600000_kept_shared: %.2f ms (the samples packed into wire blocks)\n",
+           kept[KEPT_REPS / 2]);
+    free(packed);
+  }
   srv->pass_pool = pool;
   tsd_pass_pool_stop(srv);
   tsd_pass_job_free(job);

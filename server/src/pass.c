@@ -37,7 +37,6 @@ struct tsd_pass_job {
   atomic_bool stopped;             /* a flag was seen: the pass gave up */
   uint32_t joined, active;         /* guarded by the pool lock */
   tsk_summary part[MAX_THREADS];   /* part[0]: the worker's */
-  tsk_sample scratch[TSD_PASS_CHUNK_MAX]; /* the worker's chunk */
 };
 
 struct tsd_pass_pool {
@@ -51,7 +50,7 @@ struct tsd_pass_pool {
 };
 
 /* ------------------------------------------------------------------ */
-/* Plan and packing                                                     */
+/* Plan and columns                                                     */
 
 void tsd_plan_init(tsd_plan *p, uint64_t n, uint32_t first, uint32_t rest) {
   p->n = n;
@@ -79,33 +78,38 @@ static uint64_t plan_block_of(const tsd_plan *p, uint64_t k) {
   return k < p->first ? 0 : 1 + (k - p->first) / p->rest;
 }
 
-void tsd_pack_samples(const tsd_plan *plan, double *packed, uint64_t k0, const tsk_sample *s,
-                      size_t count) {
-  size_t i = 0;
-  while (i < count) {
-    uint64_t k = k0 + i, b = plan_block_of(plan, k), start = tsd_plan_start(plan, b);
-    size_t c = tsd_plan_count(plan, b), n3 = 3 * c;
-    double *pose = packed + TSD_PACKED_DOUBLES * start, *rho = pose + n3, *rhodot = rho + n3,
-           *rhoddot = rhodot + n3, *tau = rhoddot + n3;
-    /* The samples of this chunk that fall into block b. */
-    for (size_t o = (size_t)(k - start); o < c && i < count; o++, i++) {
-      const tsk_sample *x = &s[i];
-      for (int j = 0; j < 3; j++) {
-        pose[3 * o + j] = x->p[j];
-        rho[3 * o + j] = x->rho_m[j];
-        rhodot[3 * o + j] = x->rhodot_mps[j];
-        rhoddot[3 * o + j] = x->rhoddot_mps2[j];
-        tau[3 * o + j] = x->tau_N[j];
-      }
-    }
+/* The columns of the block holding sample k, from sample k on; returns
+ * how many samples of that block they hold from k. */
+static size_t block_columns(const tsd_plan *plan, double *packed, uint64_t k, tsk_columns *c) {
+  uint64_t b = plan_block_of(plan, k), start = tsd_plan_start(plan, b);
+  size_t n = tsd_plan_count(plan, b), n3 = 3 * n, at = 3 * (size_t)(k - start);
+  double *pose = packed + TSD_PACKED_DOUBLES * start;
+  *c = (tsk_columns){pose + at, pose + n3 + at, pose + 2 * n3 + at, pose + 3 * n3 + at,
+                     pose + 4 * n3 + at};
+  return n - (size_t)(k - start);
+}
+
+/* Samples k0 .. k0 + count - 1 predicted into their blocks of `packed`,
+ * one call per block a chunk overlaps (a sample does not depend on where
+ * a call starts). Returns as tsk_predict_columns. */
+static int predict_kept(const struct tsd_pass_job *job, const tsk_profile *profile, uint64_t k0,
+                        size_t count, tsk_summary *s) {
+  for (uint64_t k = k0, end = k0 + count; k < end;) {
+    tsk_columns cols;
+    size_t room = block_columns(job->plan, job->packed, k, &cols);
+    size_t n = end - k < room ? (size_t)(end - k) : room;
+    int rc = tsk_predict_columns(job->model, profile, job->rate_hz, k, n, &cols, s, NULL);
+    if (rc < 0)
+      return rc;
+    k += n;
   }
+  return TSK_OK;
 }
 
 /* ------------------------------------------------------------------ */
 /* The work                                                             */
 
-static void work(struct tsd_pass_job *job, const tsk_profile *profile, uint32_t slot,
-                 tsk_sample *scratch) {
+static void work(struct tsd_pass_job *job, const tsk_profile *profile, uint32_t slot) {
   tsk_summary *s = &job->part[slot];
   for (;;) {
     uint64_t c = atomic_fetch_add(&job->next_chunk, 1);
@@ -118,14 +122,15 @@ static void work(struct tsd_pass_job *job, const tsk_profile *profile, uint32_t 
     }
     uint64_t k0 = c * job->chunk;
     size_t count = (size_t)(job->n - k0 < job->chunk ? job->n - k0 : job->chunk);
-    if (tsk_predict_block(job->model, profile, job->rate_hz, k0, count, scratch, s, NULL) < 0) {
+    int rc = job->packed ? predict_kept(job, profile, k0, count, s)
+                         : tsk_predict_block(job->model, profile, job->rate_hz, k0, count, NULL,
+                                             s, NULL);
+    if (rc < 0) {
       uint_fast64_t f = atomic_load(&job->fail_chunk);
       while (c < f && !atomic_compare_exchange_weak(&job->fail_chunk, &f, c))
         ;
       return;
     }
-    if (job->packed)
-      tsd_pack_samples(job->plan, job->packed, k0, scratch, count);
   }
 }
 
@@ -133,9 +138,6 @@ static void *helper_main(void *arg) {
   tsd_server *srv = arg;
   tsd_thread_role(srv, TSD_ROLE_BATCH);
   struct tsd_pass_pool *pool = srv->pass_pool;
-  tsk_sample *scratch = malloc(TSD_PASS_CHUNK_MAX * sizeof *scratch);
-  if (!scratch)
-    return NULL;
   pthread_mutex_lock(&pool->lock);
   while (!pool->stopping) {
     struct tsd_pass_job *job = pool->open;
@@ -159,7 +161,7 @@ static void *helper_main(void *arg) {
         tsr_evaluator_set_gain(ev, job->gain);
         own.source = tsr_evaluator_source(ev);
       }
-      work(job, &own, slot, scratch);
+      work(job, &own, slot);
     } /* else: no memory for an evaluator; the others do the work */
     tsr_evaluator_free(ev);
     pthread_mutex_lock(&pool->lock);
@@ -167,7 +169,6 @@ static void *helper_main(void *arg) {
       pthread_cond_broadcast(&pool->done);
   }
   pthread_mutex_unlock(&pool->lock);
-  free(scratch);
   return NULL;
 }
 
@@ -225,7 +226,6 @@ int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, doub
     return -1;
   struct tsd_pass_pool *pool = srv->pass_pool;
   uint32_t helpers = pool ? pool->n : 0;
-  tsk_sample *scratch = job->scratch;
   job->next = NULL;
   job->model = &srv->model;
   job->profile = &r->profile;
@@ -254,7 +254,7 @@ int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, doub
       pthread_cond_broadcast(&pool->work);
     pthread_mutex_unlock(&pool->lock);
   }
-  work(job, &r->profile, 0, scratch);
+  work(job, &r->profile, 0);
   uint32_t parts = 1;
   if (shared) {
     pthread_mutex_lock(&pool->lock);
@@ -285,11 +285,8 @@ int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, doub
     uint64_t end = (fail + 1) * job->chunk;
     if (end > job->n)
       end = job->n;
-    for (uint64_t k = 0; k < end && rc == TSK_OK; k += TSD_PASS_CHUNK_MAX) {
-      size_t count = (size_t)(end - k < TSD_PASS_CHUNK_MAX ? end - k : TSD_PASS_CHUNK_MAX);
-      rc = tsk_predict_block(&srv->model, &r->profile, r->rate_hz, k, count, scratch, &r->summary,
-                             &diag);
-    }
+    rc = tsk_predict_block(&srv->model, &r->profile, r->rate_hz, 0, (size_t)end, NULL,
+                           &r->summary, &diag);
   }
   return tsd_pass_verdict(r, rc, &diag, v);
 }

@@ -38,8 +38,8 @@ enum { TSD_PACKED_DOUBLES = 15 };
 int tsd_pass_pool_start(tsd_server *srv, uint32_t n);
 void tsd_pass_pool_stop(tsd_server *srv);
 
-/* The memory of one pass at a time (its chunks' samples, the per-thread
- * summaries): one per predict worker, reused by its every pass. Allocated
+/* The memory of one pass at a time (the per-thread summaries): one per
+ * predict worker, reused by its every pass. Allocated
  * once because a malloc of it per request cost a 10-sample prediction's
  * pass 25-30 us (median, test VM) of its ~40. NULL: out of memory. */
 typedef struct tsd_pass_job tsd_pass_job;
@@ -58,10 +58,5 @@ enum { TSD_PASS_CHUNK_MAX = 256 };
 #endif
 int tsd_predict_pass(tsd_server *srv, tsd_request *r, const tsd_plan *plan, double *packed,
                      tsd_pass_job *job, tsd_verdict *v);
-
-/* Packs samples s[0 .. count-1], which are samples k0 .. k0 + count - 1,
- * into their blocks of `packed`. */
-void tsd_pack_samples(const tsd_plan *plan, double *packed, uint64_t k0, const tsk_sample *s,
-                      size_t count);
 
 #endif

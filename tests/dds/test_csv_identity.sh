@@ -1,6 +1,6 @@
 #!/bin/sh
 # submit --mode predict writes the same bytes as `trishake predict` (paper-1,
-# paper-2, a multi-harmonic profile); submit --mode run --ramp R the same as
+# paper-2, a multi-harmonic profile, 60 000 samples); submit --mode run --ramp R the same as
 # predict --ramp R.
 . "$(dirname "$0")/harness.sh"
 start_daemon 61
@@ -21,6 +21,8 @@ check paper-1 predict --profile paper-1
 check paper-2 predict --profile paper-2 --rate 2000 --duration 0.5
 check multi predict --x 1.5:7:30 --x 0.5:23:0:0.2 --y 2:11:90 --y 0.3:31 --theta 0.5:5 --theta 0.2:17:45 \
   --rate 5000 --duration 1 --ramp 0.1
+# Long enough for the pass helpers, kept: its chunks straddle the blocks.
+check long predict --profile paper-1 --rate 10000 --duration 6
 check run run --profile paper-1 --rate 1000 --duration 1 --ramp 0.2
 # A run's first and last rows are at rest: its ramp ends on the last sample.
 awk -v rate=1000 -f "$(dirname "$0")/check_rest.awk" "$WORK/run.submit.csv" > "$WORK/run.check" ||

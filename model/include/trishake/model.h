@@ -397,6 +397,26 @@ int tsk_predict_block(const tsk_model *model, const tsk_profile *profile, double
                       uint64_t k0, size_t count, tsk_sample *out, struct tsk_summary *summary,
                       tsk_diag *diag);
 
+/* Samples as the wire carries them (trishake.idl's CommandBlock and
+ * ForceBlock): five arrays of 3 doubles a sample, sample-major, element
+ * 3 * i + j for sample i of the block. */
+typedef struct tsk_columns {
+  double *p; /* [theta_rad, x_m, y_m] */
+  double *rho_m;
+  double *rhodot_mps;
+  double *rhoddot_mps2;
+  double *tau_N;
+} tsk_columns;
+
+/* tsk_predict_block with samples k0 .. k0 + count - 1 written into out's
+ * arrays (sample k0 + i at 3 * i + j) instead of rows: the same doubles,
+ * without the margins and the step's forces (the summary still sees
+ * them), so that a block to send is not reshaped from rows. Returns as
+ * tsk_predict_block; samples before a failing one are filled. */
+int tsk_predict_columns(const tsk_model *model, const tsk_profile *profile, double rate_hz,
+                        uint64_t k0, size_t count, const tsk_columns *out,
+                        struct tsk_summary *summary, tsk_diag *diag);
+
 /* The scalar reference of tsk_predict_block: harmonics advanced from
  * sample to sample by rotation (exact again at every 256th sample index,
  * ~1e-13 of the amplitude from tsk_profile_eval), then tsk_inverse_dynamics
