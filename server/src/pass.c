@@ -78,14 +78,23 @@ static uint64_t plan_block_of(const tsd_plan *p, uint64_t k) {
   return k < p->first ? 0 : 1 + (k - p->first) / p->rest;
 }
 
+tsk_columns tsd_packed_columns(double *block, uint32_t count) {
+  size_t n3 = 3 * (size_t)count;
+  return (tsk_columns){block, block + n3, block + 2 * n3, block + 3 * n3, block + 4 * n3};
+}
+
 /* The columns of the block holding sample k, from sample k on; returns
  * how many samples of that block they hold from k. */
 static size_t block_columns(const tsd_plan *plan, double *packed, uint64_t k, tsk_columns *c) {
   uint64_t b = plan_block_of(plan, k), start = tsd_plan_start(plan, b);
-  size_t n = tsd_plan_count(plan, b), n3 = 3 * n, at = 3 * (size_t)(k - start);
-  double *pose = packed + TSD_PACKED_DOUBLES * start;
-  *c = (tsk_columns){pose + at, pose + n3 + at, pose + 2 * n3 + at, pose + 3 * n3 + at,
-                     pose + 4 * n3 + at};
+  uint32_t n = tsd_plan_count(plan, b);
+  size_t at = 3 * (size_t)(k - start);
+  *c = tsd_packed_columns(packed + TSD_PACKED_DOUBLES * start, n);
+  c->p += at;
+  c->rho_m += at;
+  c->rhodot_mps += at;
+  c->rhoddot_mps2 += at;
+  c->tau_N += at;
   return n - (size_t)(k - start);
 }
 

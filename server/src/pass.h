@@ -34,6 +34,9 @@ uint32_t tsd_plan_count(const tsd_plan *p, uint64_t block);
  * 3 * count doubles, sample-major. */
 enum { TSD_PACKED_DOUBLES = 15 };
 
+/* The five arrays of the packed block of `count` samples at `block`. */
+tsk_columns tsd_packed_columns(double *block, uint32_t count);
+
 /* Starts `n` pass helper threads (0: none). Returns 0 or -1. */
 int tsd_pass_pool_start(tsd_server *srv, uint32_t n);
 void tsd_pass_pool_stop(tsd_server *srv);

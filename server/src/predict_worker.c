@@ -102,6 +102,14 @@ typedef struct worker {
   tsd_pass_job *pass;
 } worker;
 
+/* Samples k .. k + count - 1 of r computed again into buf's memory, packed
+ * as the wire carries them. Returns as tsk_predict_columns. */
+static int predict_block(tsd_server *srv, const tsd_request *r, tsd_blockbuf *buf, uint64_t k,
+                         uint32_t count, tsk_diag *diag) {
+  tsk_columns cols = tsd_packed_columns(buf->mem, count);
+  return tsk_predict_columns(&srv->model, &r->profile, r->rate_hz, k, count, &cols, NULL, diag);
+}
+
 /* Delivers every block of r (its pass accepted it) to the client: from
  * `packed` (the pass kept the samples) or computed again block by block. */
 static void deliver(tsd_server *srv, tsd_request *r, worker *w, const tsd_sink *sink,
@@ -120,20 +128,16 @@ static void deliver(tsd_server *srv, tsd_request *r, worker *w, const tsd_sink *
   for (uint64_t b = 0; b < n_blocks && v == GO_ON; b++) {
     uint32_t count = tsd_plan_count(plan, b), seq = (uint32_t)b;
     bool last = b + 1 == n_blocks;
-    if (packed) {
-      tsd_blockbuf_prepare_packed(buf, r, seq, k, count, last,
-                                  packed + TSD_PACKED_DOUBLES * k);
-    } else if (tsk_predict_block(&srv->model, &r->profile, r->rate_hz, k, count, buf->samples,
-                                 NULL, &diag) < 0) {
+    if (!packed && predict_block(srv, r, buf, k, count, &diag) < 0) {
       /* The pass accepted every sample, so this cannot happen; say so
        * rather than send a partial block. */
       tsd_logf(&srv->log, TSD_ERROR, "%s: %s", r->request_id, diag.msg);
       (void)tsd_life_event(srv, r, TSD_EV_ERROR,
                            &(tsd_note){trishake_REASON_INTERNAL, diag.msg, {.samples_done = k}});
       return;
-    } else {
-      tsd_blockbuf_prepare(buf, r, seq, k, count, last);
     }
+    tsd_blockbuf_prepare_packed(buf, r, seq, k, count, last,
+                                packed ? packed + TSD_PACKED_DOUBLES * k : buf->mem);
     if (b == 0)
       t_write0 = tsd_now_s();
     v = write_with_flow_control(srv, r, sink->wr_cmd, &buf->cmd, &ds);

@@ -23,5 +23,5 @@ tsk_add_shell_tests(dds SERIAL NAMES
   csv_identity rejections concurrent queue_abort abort_all no_server_hint monitor_no_server status_long
   submit_summary stalled_monitor sigterm status_renew abort_states sigterm_pass one_commander
   submit_interrupt robot_defaults table_wait table_fault table_lost table_status submit_measured
-  submit_measured_h5
+  submit_measured_h5 predict_not_kept
   realtime)
