@@ -66,6 +66,7 @@ static tsk_profile paper1(tsc_profile_args *args, double duration_s, double ramp
 
 /* What came back, counted (rows are not printed). */
 typedef struct tally {
+  bool blocks_only; /* set by the caller: take the blocks, rebuild no rows */
   uint64_t rows;
   uint32_t max_block;  /* largest CommandBlock, samples */
   double last_block_s; /* arrival of the last CommandBlock (CLOCK_MONOTONIC) */
@@ -91,10 +92,13 @@ static tsdc_outcome submit(tsdc_session *s, trishake_Mode mode, const tsk_profil
                            double rate_hz, const char *id, tsdc_submit_result *res,
                            tally *rows) {
   char err[512];
-  tsdc_callbacks cb = {.rows = count_rows, .block = note_block, .ctx = rows};
+  tsdc_callbacks cb = {.rows = rows->blocks_only ? NULL : count_rows, .block = note_block,
+                       .ctx = rows};
   tsdc_submit_opts o = {.mode = mode, .profile = p, .rate_hz = rate_hz,
                         .timeout_s = 60 + p->duration_s, .request_id = id};
   tsdc_outcome oc = tsdc_submit(s, &o, &cb, res, err, sizeof err);
+  if (rows->blocks_only)
+    rows->rows = res->samples_received;
   if (oc != TSDC_OK)
     fprintf(stderr, "bench-server: %s: %s %s\n", res->request_id, err, res->message);
   return oc;
@@ -353,43 +357,56 @@ int main(int argc, char **argv) {
   }
   uint32_t predict_block = 0; /* samples per block of the long prediction */
   double predict_rate = NAN;
-  /* Throughput: 60 s at 10 kHz, samples delivered per second. The first
-   * such prediction of a fresh daemon also pays for its kept-sample
-   * memory's first touch (~120 ms of page clearing for 72 MB here), so it
-   * is printed apart, and the figure is the median of the next three. */
+  /* Throughput: 60 s at 10 kHz, samples delivered per second, to a client
+   * that takes the blocks as ddsperf's reader takes its samples (checked
+   * and counted, not rebuilt into rows: the baseline's terms), and to one
+   * that rebuilds the rows too, alternating. The first such prediction of
+   * a fresh daemon also pays for its kept-sample memory's first touch
+   * (~120 ms of page clearing for 72 MB here), so it is printed apart;
+   * the figures are medians of the next five of each. */
   {
     double dur = quick ? 6 : 60;
     tsc_profile_args pa;
     tsk_profile p = paper1(&pa, dur, 0);
-    enum { RUNS = 4 };
-    double rate[RUNS], pass_ms[RUNS], delivery_ms[RUNS];
+    enum { EACH = 5, RUNS = 1 + 2 * EACH };
+    double rate[2][EACH], pass_ms[2][EACH], delivery_ms[2][EACH];
     for (int i = 0; i < RUNS; i++) {
+      const int rebuild = i > 0 && i % 2 == 0, slot = (i - 1) / 2;
       tsdc_submit_result res;
-      tally rows = {0};
+      tally rows = {.blocks_only = !rebuild};
       double t0 = tsdc_now_s();
       if (submit(&s, trishake_MODE_PREDICT, &p, 10000, NULL, &res, &rows) != TSDC_OK) {
         tsc_profile_args_free(&pa);
         goto out;
       }
       double t = tsdc_now_s() - t0;
-      rate[i] = (double)rows.rows / t;
       /* Its stages as this client sees them: until the first block (the
        * daemon's pass over every sample), then the blocks. */
-      pass_ms[i] = 1e3 * (res.first_block_s - res.submitted_s);
-      delivery_ms[i] = 1e3 * (rows.last_block_s - res.first_block_s);
+      double first_ms = 1e3 * (res.first_block_s - res.submitted_s),
+             blocks_ms = 1e3 * (rows.last_block_s - res.first_block_s);
       predict_block = rows.max_block;
-      if (i == 0)
+      if (i == 0) {
         printf("predict_samples_per_s_cold: %.0f samples/s (%llu samples in %.3f s: first block "
                "%.1f ms, delivery %.1f ms)\n",
-               rate[0], (unsigned long long)rows.rows, t, pass_ms[0], delivery_ms[0]);
+               (double)rows.rows / t, (unsigned long long)rows.rows, t, first_ms, blocks_ms);
+        continue;
+      }
+      rate[rebuild][slot] = (double)rows.rows / t;
+      pass_ms[rebuild][slot] = first_ms;
+      delivery_ms[rebuild][slot] = blocks_ms;
     }
     tsc_profile_args_free(&pa);
-    predict_rate = percentile(rate + 1, RUNS - 1, 0.5);
-    printf("predict_samples_per_s: %.0f samples/s (median of %d after the first)\n", predict_rate,
-           RUNS - 1);
-    printf("predict_first_block_ms: %.1f ms\n", percentile(pass_ms + 1, RUNS - 1, 0.5));
+    predict_rate = percentile(rate[0], EACH, 0.5);
+    printf("predict_samples_per_s: %.0f samples/s (median of %d after the first; blocks taken, "
+           "no rows rebuilt)\n",
+           predict_rate, EACH);
+    printf("predict_first_block_ms: %.1f ms\n", percentile(pass_ms[0], EACH, 0.5));
     printf("predict_delivery_ms: %.1f ms (blocks of up to %u samples)\n",
-           percentile(delivery_ms + 1, RUNS - 1, 0.5), (unsigned)predict_block);
+           percentile(delivery_ms[0], EACH, 0.5), (unsigned)predict_block);
+    printf("predict_samples_per_s_rows: %.0f samples/s (median of %d; the client rebuilding "
+           "rows: first block %.1f ms, delivery %.1f ms)\n",
+           percentile(rate[1], EACH, 0.5), EACH, percentile(pass_ms[1], EACH, 0.5),
+           percentile(delivery_ms[1], EACH, 0.5));
     fflush(stdout);
   }
   /* End to end as a user waits for it: `trishake submit` of the same

@@ -5,8 +5,8 @@
  *
  *   first_block_ms p50=.. max=.. n=COUNT ok=K
  *
- * Exits 0 when every request completed (REQ_DONE) and the largest latency
- * is below --max-ms, 1 otherwise (it stops at the first request that fails,
+ * Exits 0 when every request completed (REQ_DONE, every sample received)
+ * and the largest latency is below --max-ms, 1 otherwise (it stops at the first request that fails,
  * each bounded by 10 s), 2 on bad arguments or no server.
  *
  *   latency --domain N [--count K] [--rate HZ] [--duration S] [--max-ms MS]
@@ -68,12 +68,15 @@ int main(int argc, char **argv) {
     tsdc_submit_result res;
     tsdc_outcome oc = tsdc_submit(&s, &o, NULL, &res, err, sizeof err);
     ms[i] = res.first_block_s > 0 ? 1e3 * (res.first_block_s - res.submitted_s) : 1e9;
-    if (oc == TSDC_OK && res.state == trishake_REQ_DONE) {
+    /* No rows callback: the blocks are still checked and counted. */
+    if (oc == TSDC_OK && res.state == trishake_REQ_DONE && res.samples_total > 0 &&
+        res.samples_received == res.samples_total) {
       ok++;
       continue;
     }
-    fprintf(stderr, "latency: request %d of %d, %s: %s %s\n", i + 1, count, res.request_id,
-            tsw_state_name(res.state), oc == TSDC_OK ? res.message : err);
+    fprintf(stderr, "latency: request %d of %d, %s: %s %s (%llu of %llu samples)\n", i + 1,
+            count, res.request_id, tsw_state_name(res.state), oc == TSDC_OK ? res.message : err,
+            (unsigned long long)res.samples_received, (unsigned long long)res.samples_total);
     count = i + 1; /* the figures so far; a failed request fails the whole */
   }
   tsdc_session_close(&s);

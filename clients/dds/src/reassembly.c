@@ -37,10 +37,11 @@ void tsdc_reassembly_fini(tsdc_reassembly *r) {
   r->n_spare = 0;
 }
 
-/* A slot for `count` rows: a recycled one when one is big enough (no
- * allocation, no zeroing: command and force unpack write every field of
- * every row before the block is handed on). */
-static tsdc_pending *slot_new(tsdc_reassembly *r, uint32_t count) {
+/* A slot for a block of `count` samples, with room for its rows when
+ * they are wanted: a recycled one when one is big enough (no allocation,
+ * no zeroing: command and force unpack write every field of every row
+ * before the block is handed on). */
+static tsdc_pending *slot_new(tsdc_reassembly *r, uint32_t count, bool rows) {
   size_t need = count ? count : 1;
   tsdc_pending *p = r->spare;
   if (p) {
@@ -49,7 +50,7 @@ static tsdc_pending *slot_new(tsdc_reassembly *r, uint32_t count) {
   } else if (!(p = calloc(1, sizeof *p))) {
     return NULL;
   }
-  if (p->rows_cap < need) {
+  if (rows && p->rows_cap < need) {
     free(p->rows);
     p->rows_cap = 0;
     if (!(p->rows = malloc(need * sizeof *p->rows))) {
@@ -78,7 +79,7 @@ static void slot_recycle(tsdc_reassembly *r, tsdc_pending *p) {
 /* The pending block with this header's seq, created when new. Each stream
  * arrives in order, so the block is the head (the stream behind) or
  * after the tail (the stream ahead): O(1); a walk only otherwise. */
-static tsdc_pending *slot(tsdc_reassembly *r, const trishake_BlockHeader *h) {
+static tsdc_pending *slot(tsdc_reassembly *r, const trishake_BlockHeader *h, bool rows) {
   tsdc_pending *p = NULL;
   if (r->head && r->head->seq == h->block_seq)
     p = r->head;
@@ -94,7 +95,7 @@ static tsdc_pending *slot(tsdc_reassembly *r, const trishake_BlockHeader *h) {
       pp = &(*pp)->next;
   if (*pp && (*pp)->seq == h->block_seq)
     return (*pp)->count == h->count ? *pp : NULL;
-  if (!(p = slot_new(r, h->count)))
+  if (!(p = slot_new(r, h->count, rows)))
     return NULL;
   p->seq = h->block_seq;
   p->count = h->count;
@@ -145,10 +146,10 @@ static int accept_header(tsdc_reassembly *r, const trishake_BlockHeader *h, uint
 /* The slot of a block whose header and lengths were accepted, or NULL
  * with r->error set. */
 static tsdc_pending *accept_block(tsdc_reassembly *r, const trishake_BlockHeader *h,
-                                  uint32_t *next, const char *what, int length_check) {
+                                  uint32_t *next, const char *what, int length_check, bool rows) {
   if (accept_header(r, h, next, what) < 0 || length_check < 0)
     return NULL;
-  tsdc_pending *p = slot(r, h);
+  tsdc_pending *p = slot(r, h, rows);
   if (!p)
     snprintf(r->error, sizeof r->error, "block %u: out of memory or count mismatch",
              (unsigned)h->block_seq);
@@ -157,22 +158,28 @@ static tsdc_pending *accept_block(tsdc_reassembly *r, const trishake_BlockHeader
 
 int tsdc_reassembly_command(tsdc_reassembly *r, const trishake_CommandBlock *b,
                             const tsdc_callbacks *cb) {
+  const bool rows = cb && cb->rows;
   tsdc_pending *p = accept_block(r, &b->hdr, &r->next_cmd, "CommandBlock",
-                                 r->error[0] ? -1 : tsw_command_check(b, r->error, sizeof r->error));
+                                 r->error[0] ? -1 : tsw_command_check(b, r->error, sizeof r->error),
+                                 rows);
   if (!p)
     return -1;
-  tsw_command_unpack(b, r->rate_hz, p->rows);
+  if (rows)
+    tsw_command_unpack(b, r->rate_hz, p->rows);
   p->have_cmd = true;
   return emit(r, cb);
 }
 
 int tsdc_reassembly_force(tsdc_reassembly *r, const trishake_ForceBlock *b,
                           const tsdc_callbacks *cb) {
+  const bool rows = cb && cb->rows;
   tsdc_pending *p = accept_block(r, &b->hdr, &r->next_force, "ForceBlock",
-                                 r->error[0] ? -1 : tsw_force_check(b, r->error, sizeof r->error));
+                                 r->error[0] ? -1 : tsw_force_check(b, r->error, sizeof r->error),
+                                 rows);
   if (!p)
     return -1;
-  tsw_force_unpack(b, p->rows);
+  if (rows)
+    tsw_force_unpack(b, p->rows);
   p->have_force = true;
   return emit(r, cb);
 }

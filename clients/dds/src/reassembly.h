@@ -22,7 +22,8 @@ typedef struct tsdc_reassembly {
 
 void tsdc_reassembly_init(tsdc_reassembly *r, double rate_hz);
 void tsdc_reassembly_fini(tsdc_reassembly *r);
-/* Add one block; completed blocks are handed to cb->rows in order. Returns
+/* Add one block; completed blocks are handed to cb->rows in order (no
+ * rows are built without it). Returns
  * 0, or -1 (r->error says why, or the callback failed). */
 int tsdc_reassembly_command(tsdc_reassembly *r, const trishake_CommandBlock *b,
                             const tsdc_callbacks *cb);

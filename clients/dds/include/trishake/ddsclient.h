@@ -179,7 +179,8 @@ typedef struct tsdc_submit_opts {
 
 typedef struct tsdc_callbacks {
   /* Rows in sample order, complete (command and force parts). Non-zero
-   * return: stop with TSDC_ERROR. */
+   * return: stop with TSDC_ERROR. NULL: the blocks are still checked,
+   * matched and counted (samples_received), but not rebuilt into rows. */
   int (*rows)(void *ctx, const tsk_sample *s, size_t n);
   /* Every status of this request, in order of arrival. */
   void (*status)(void *ctx, const trishake_RequestStatus *st);
