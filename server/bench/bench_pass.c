@@ -2,7 +2,9 @@
  * alone and shared with one pass helper, by size, as the daemon runs it
  * (the worker at nice +5, TSD_BATCH_NICE), over paper-1 at 10 kHz; the
  * medians say where the helpers pay (TSD_PASS_SHARED_MIN: this bench's own
- * pass.c shares at every size). Prints "name: VALUE UNIT" lines. */
+ * pass.c shares at every size), then the daemon's 60 s at 10 kHz shared,
+ * with its samples kept in wire blocks and without. Prints "name: VALUE
+ * UNIT" lines. */
 #define _GNU_SOURCE
 #include <stdio.h>
 #include <stdlib.h>
