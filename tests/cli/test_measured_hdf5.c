@@ -2,13 +2,15 @@
  * the same commands and feedback blocks (a gap, a repeat, blocks whose
  * commands never came, over three chunks) written as CSV and as HDF5; every
  * HDF5 value equals the CSV's bit for bit, each dataset has its units, the
- * file its run and the writer's stats; an unfinished writer leaves no file;
- * HDF5 to stdout is refused. */
+ * file its run and the writer's stats; an unfinished writer, or one whose
+ * writes fail part way, leaves no file; HDF5 to stdout is refused. */
 #include "tsc_test.h"
 #include "trishake/measured.h"
 
 #include <hdf5.h>
 #include <math.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "h5_attr.h"
@@ -248,6 +250,51 @@ static void test_uncommitted_leaves_nothing(void **state) {
   assert_int_equal(rmdir(path), 0); /* fails when anything is left */
 }
 
+/* A write that fails part way (the file size limit: EFBIG, as on a full
+ * disk): a call says so (-1 or TSC_EXIT_ERROR, with err), and once the
+ * writer is freed neither FILE nor FILE.tmp is left. */
+static void test_write_error_leaves_nothing(void **state) {
+  (void)state;
+  char path[] = "/tmp/meash5-test-XXXXXX", file[64], err[512] = "", note[256];
+  assert_non_null(mkdtemp(path));
+  snprintf(file, sizeof file, "%s/m.h5", path);
+  struct rlimit old, small = {.rlim_cur = 256 << 10};
+  assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
+  small.rlim_max = old.rlim_max;
+  void (*was)(int) = signal(SIGXFSZ, SIG_IGN);
+  assert_true(was != SIG_ERR);
+  tsc_measured *m = NULL;
+  assert_int_equal(
+      tsc_measured_open_file(&m, file, TSC_FORMAT_HDF5, false, NULL, RATE, err, sizeof err),
+      TSC_EXIT_OK);
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+  static fb b;
+  static tsk_sample s[BLOCK];
+  int failed = 0;
+  enum { BLOCKS = 40 }; /* ~8 MB of measured samples */
+  for (uint32_t seq = 0; seq < BLOCKS && !failed; seq++) {
+    const uint64_t k = (uint64_t)seq * BLOCK;
+    for (int i = 0; i < BLOCK; i++)
+      for (int j = 0; j < 3; j++) s[i].rho_m[j] = value(k + (uint64_t)i, 9, j);
+    failed = tsc_measured_commands(m, s, BLOCK, err, sizeof err) < 0;
+    if (!failed) {
+      tsc_feedback_view v = block(&b, seq, k, seq + 1 == BLOCKS);
+      failed = tsc_measured_feedback(m, &v, note, sizeof note) < 0;
+      if (failed) snprintf(err, sizeof err, "%s", note);
+    }
+  }
+  tsc_measured_stats st;
+  if (!failed) failed = tsc_measured_finish(m, &st, err, sizeof err) < 0;
+  if (!failed) failed = tsc_measured_commit(m, err, sizeof err) != TSC_EXIT_OK;
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
+  (void)signal(SIGXFSZ, was);
+  print_message("the file size limit: %s\n", err);
+  assert_true(failed);
+  assert_true(err[0] != 0);
+  tsc_measured_free(m);
+  assert_int_equal(rmdir(path), 0); /* fails when anything is left */
+}
+
 static void test_bad_destinations(void **state) {
   (void)state;
   char err[256];
@@ -267,6 +314,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_same_as_csv),
       cmocka_unit_test(test_uncommitted_leaves_nothing),
+      cmocka_unit_test(test_write_error_leaves_nothing),
       cmocka_unit_test(test_bad_destinations),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
