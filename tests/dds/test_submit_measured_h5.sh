@@ -4,11 +4,12 @@
 # against today's daemon and tests/dds/faketable (err = 1e-6 * actuator).
 # Read back with h5py: as many rows as the tool says it wrote, rho_cmd bit
 # for bit the commands of --out's same samples, t_s = sample / rate_hz,
-# units and the stats as attributes. Bad input: --measured - with HDF5 is
+# units and the stats as attributes. SIGINT mid-run: exit 6, the executed
+# part (to rest) kept as the file. Bad input: --measured - with HDF5 is
 # refused (exit 2); an unwritable place exits 1 and leaves no file.
 . "$(dirname "$0")/harness.sh"
 . "$(dirname "$0")/table.sh"
-start_daemon 230
+start_daemon 230 --log-level debug
 /usr/bin/python3 -c "import h5py" 2>/dev/null || fail "python3-h5py is missing"
 
 start_answering_table tp --duration 40
@@ -64,6 +65,35 @@ print("%d rows, rho_cmd = --out's rho, t_s = sample / rate" % n)
 PY
 ) || fail "$out"
 echo "ok m.h5: $out"
+
+# SIGINT mid-run: the run is aborted and ramps down, the client exits 6;
+# what the table executed, the ramp included, is the measured file (it
+# ends at rest: the last rho_cmd is 0), and no m.h5.tmp is left.
+spawn timeout 40 "$BIN/trishake" submit --domain "$DOMAIN" --mode run --profile paper-1 \
+  --rate 1000 --duration 5 --ramp 0.2 --request-id meash5-int --out "$WORK/int.csv" \
+  --measured "$WORK/int.h5" 2>"$WORK/int.err"
+P=$LAST
+wait_for_log "meash5-int REQ_RUNNING" 15 || fail "meash5-int never ran"
+sleep 0.5
+kill -INT "$P"
+expect_exit 6 "$P" "meash5-int after SIGINT"
+n=$(sed -n "s|.*meash5-int: \([0-9]*\) measured samples written to $WORK/int.h5\$|\1|p" "$WORK/int.err")
+[ -n "$n" ] || fail "interrupted: not said: $(cat "$WORK/int.err")"
+[ ! -e "$WORK/int.h5.tmp" ] || fail "interrupted: int.h5.tmp left"
+out=$(/usr/bin/python3 - "$WORK/int.h5" "$n" <<'PY'
+import sys, h5py
+path, n = sys.argv[1], int(sys.argv[2])
+with h5py.File(path, "r") as h:
+    rows, cmd = h["sample"].shape[0], h["rho_cmd_m"][:]
+    if rows != n or int(h.attrs["n_samples"]) != n:
+        print("%d rows, n_samples %d, said %d" % (rows, h.attrs["n_samples"], n)); sys.exit(1)
+    if not 0 < n < 5000: print("%d rows: the run was not cut short" % n); sys.exit(1)
+    last = [abs(float(x)) for x in cmd[-1]]
+    if max(last) > 1e-12: print("not at rest at the end: rho_cmd %r" % last); sys.exit(1)
+print("%d of 5000 samples, at rest at the end" % n)
+PY
+) || fail "interrupted: $out"
+echo "ok SIGINT: int.h5 $out"
 stop_table tp
 
 # HDF5 cannot go to stdout: bad input, before anything is sent.
