@@ -14,6 +14,7 @@ add_library(trishake_client STATIC
   src/csv_writer.c
   src/sample_file.c
   src/hdf5_file.c
+  src/hdf5_read.c
   src/summary_print.c
   src/tracking_print.c
   src/measured.c

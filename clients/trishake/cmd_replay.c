@@ -41,7 +41,7 @@ static const char tsc__replay_help[] =
     "commands against the scaled record's (psa_cmd_over_record_min and _max), a run's\n"
     "of what its table achieved against what it commanded (psa_ratio_min and _max).\n"
     "A run adds measured.csv (measured.h5 with --format hdf5: as `trishake submit\n"
-    "--measured` writes it) and tracking.png (drawn from measured.csv only).\n"
+    "--measured` writes it) and tracking.png (drawn from either).\n"
     "\n"
     "Record options:\n"
     "  --record FILE     one more record (like a FILE argument)\n" TSC_RECORD_OPTIONS_HELP

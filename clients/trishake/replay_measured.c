@@ -138,9 +138,11 @@ void tsc_replay_measured_finish(tsc_replay_measured *k, const tsk_sample *s, siz
 void tsc_replay_measured_plot(const tsc_replay_measured *k, const char *dir, const char *title,
                               tsc_replay_result *r) {
   char path[4200], err[512];
-  if (r->have_measured_csv && !k->hdf5) {
-    (void)snprintf(path, sizeof path, "%s/measured.csv", dir);
-    r->have_tracking_plot = tsc_plot_tracking(dir, title, path, err, sizeof err) == 0;
+  if (r->have_measured_csv) {
+    (void)snprintf(path, sizeof path, "%s/%s", dir, r->measured_file);
+    r->have_tracking_plot =
+        tsc_plot_tracking(dir, title, path, k->hdf5 ? TSC_FORMAT_HDF5 : TSC_FORMAT_CSV, err,
+                          sizeof err) == 0;
     if (!r->have_tracking_plot && r->pass) tsc_replay_fail(r, "%s", err);
   }
   if (k->have_psa) {

@@ -53,7 +53,8 @@ echo "ok replay run with a table"
 stop_table tp
 
 # --format hdf5: measured.h5 beside results.h5, as many rows, named in the
-# report; no measured.csv, no tracking.png (drawn from a CSV only).
+# report; no measured.csv; tracking.png drawn from measured.h5, the same
+# picture as the CSV run's (the same commands and errors).
 start_answering_table tp --duration 60
 timeout 120 "$BIN/trishake" replay --domain "$DOMAIN" --mode run --rate 1000 --format hdf5 \
   --out "$WORK/h5" "$WORK/run.AT2" 2>"$WORK/h5.err" || fail "replay (hdf5): exit $?: $(cat "$WORK/h5.err")"
@@ -71,9 +72,12 @@ with h5py.File(d + "/01-run/results.h5", "r") as r, h5py.File(d + "/01-run/measu
     assert (m["rho_cmd_m"][:] == r["rho_m"][:]).all(), "rho_cmd is not results.h5's rho"
     assert abs(float(m.attrs["err_peak_m"][1]) - 2e-6) < 1e-15, m.attrs["err_peak_m"]
 assert row["pass"] == "true", row["reason"]
+assert row["plot_tracking"] == "01-run/tracking.png" and rec["plot_tracking"] == "01-run/tracking.png", row
 print("measured.h5: %d rows, rho_cmd = results.h5's rho" % n)
 PY
-echo "ok replay run --format hdf5"
+cmp -s "$WORK/h5/01-run/tracking.png" "$WORK/rep/01-run/tracking.png" ||
+  fail "tracking.png from measured.h5 differs from the CSV run's"
+echo "ok replay run --format hdf5 (tracking.png the CSV run's, byte for byte)"
 stop_table tp
 
 # A table whose platform moves half as hard as commanded: the spectra's

@@ -32,6 +32,13 @@ struct tsc__h5 *tsc__h5_create(const char *path, bool compress, const tsc_file_m
 int tsc__h5_write(struct tsc__h5 *h, const tsk_sample *s, size_t n);
 int tsc__h5_close(struct tsc__h5 *h, const tsk_summary *summary, bool complete);
 
+/* Reads datasets names[0 .. n-1] of the HDF5 file at `path` as doubles,
+ * each of the same number of rows and widths[i] (1 or 3) to a row, into
+ * out[i] (malloc'ed; the caller frees them) and *rows. Returns 0, or -1
+ * with err (no such file or dataset, another shape), out[] all NULL. */
+int tsc__h5_read_columns(const char *path, const char *const *names, const size_t *widths,
+                         int n, double **out, size_t *rows, char *err, size_t err_size);
+
 /* The measured layout (measured.c): its datasets by index, filled a row at
  * a time through tsc__h5_cell (width doubles of the row being gathered;
  * _u64 for `sample`) and tsc__h5_row_done (0, or -1 when a chunk's write

@@ -3,6 +3,8 @@
  * directory removed. */
 #include "plot_internal.h"
 
+#include "client_internal.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -192,22 +194,47 @@ int tsc_plot_record(const char *dir, const char *title, const tsk_sample *s, siz
 }
 
 typedef struct tsc__plot_measured_job {
-  const char *dir, *title, *measured_csv;
+  const char *dir, *title, *measured_path;
   const tsc_plot_spectra *sp;
+  /* A measured HDF5 file's t_s, rho_cmd_m, rho_m, err_m (rows of 1, 3, 3,
+   * 3), written to the data file as binary rows of 10 doubles. */
+  double *cols[4];
+  size_t rows;
 } tsc__plot_measured_job;
 
-static int tsc__plot_tracking_fill(FILE *f, const char *data_path, const void *ctx) {
-  (void)data_path;
+static int tsc__plot_tracking_data(FILE *f, const void *ctx) {
   const tsc__plot_measured_job *j = ctx;
-  return tsc__plot_tracking_script(f, j->measured_csv, j->dir, j->title);
+  for (size_t i = 0; i < j->rows; i++) {
+    double row[10] = {j->cols[0][i]};
+    for (int c = 1; c < 4; c++) memcpy(row + 1 + 3 * (c - 1), j->cols[c] + 3 * i, 3 * sizeof(double));
+    if (fwrite(row, sizeof row, 1, f) != 1) return -1;
+  }
+  return 0;
 }
 
-int tsc_plot_tracking(const char *dir, const char *title, const char *measured_csv, char *err,
-                      size_t err_size) {
+static int tsc__plot_tracking_fill(FILE *f, const char *data_path, const void *ctx) {
+  const tsc__plot_measured_job *j = ctx;
+  const bool binary = j->cols[0] != NULL;
+  return tsc__plot_tracking_script(f, binary ? data_path : j->measured_path, binary, j->dir,
+                                   j->title);
+}
+
+int tsc_plot_tracking(const char *dir, const char *title, const char *measured_path,
+                      tsc_format format, char *err, size_t err_size) {
   static const char *const names[] = {"tracking.png"};
-  const tsc__plot_measured_job job = {dir, title, measured_csv, NULL};
-  const tsc__plot_run_spec spec = {NULL, tsc__plot_tracking_fill, &job, names, 1};
-  return tsc__plot_run(dir, &spec, err, err_size);
+  tsc__plot_measured_job job = {dir, title, measured_path, NULL, {NULL}, 0};
+  if (format == TSC_FORMAT_HDF5) {
+    static const char *const ds[4] = {"t_s", "rho_cmd_m", "rho_m", "err_m"};
+    static const size_t widths[4] = {1, 3, 3, 3};
+    if (tsc__h5_read_columns(measured_path, ds, widths, 4, job.cols, &job.rows, err, err_size) !=
+        0)
+      return -1;
+  }
+  const tsc__plot_run_spec spec = {job.cols[0] ? tsc__plot_tracking_data : NULL,
+                                   tsc__plot_tracking_fill, &job, names, 1};
+  const int rc = tsc__plot_run(dir, &spec, err, err_size);
+  for (int c = 0; c < 4; c++) free(job.cols[c]);
+  return rc;
 }
 
 static int tsc__plot_spectrum_fill_data(FILE *f, const void *ctx) {
@@ -230,7 +257,7 @@ int tsc_plot_spectrum(const char *dir, const char *title, const tsc_plot_spectra
     return -1;
   }
   static const char *const names[] = {"spectrum.png"};
-  const tsc__plot_measured_job job = {dir, title, NULL, sp};
+  const tsc__plot_measured_job job = {dir, title, NULL, sp, {NULL}, 0};
   const tsc__plot_run_spec spec = {tsc__plot_spectrum_fill_data, tsc__plot_spectrum_fill, &job,
                                    names, 1};
   return tsc__plot_run(dir, &spec, err, err_size);

@@ -2,6 +2,7 @@
 #ifndef TRISHAKE_PLOT_INTERNAL_H
 #define TRISHAKE_PLOT_INTERNAL_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "trishake/plot.h"
@@ -35,8 +36,10 @@ extern const char tsc__plot_preamble[];
 int tsc__plot_output(FILE *f, const char *dir, const char *name);
 int tsc__plot_title(FILE *f, const char *lead, const char *title, const char *what);
 
-/* The scripts of a measured run's pictures (plot_measured.c). */
-int tsc__plot_tracking_script(FILE *f, const char *measured_csv, const char *out_dir,
+/* The scripts of a measured run's pictures (plot_measured.c). The
+ * tracking picture's data: the measured CSV itself (binary false), or
+ * rows of 10 doubles, t_s, rho_cmd_m[3], rho_m[3], err_m[3] (binary). */
+int tsc__plot_tracking_script(FILE *f, const char *data_path, bool binary, const char *out_dir,
                               const char *title);
 int tsc__plot_spectrum_data(FILE *f, const tsc_plot_spectra *sp);
 int tsc__plot_spectrum_script(FILE *f, const char *data_path, const char *out_dir,

@@ -1,6 +1,6 @@
 /* The scripts of a measured run's pictures: tracking.png straight from
- * measured.csv (its columns, trishake/measured.h), spectrum.png from a
- * data file of the spectra. */
+ * measured.csv (its columns, trishake/measured.h) or from measured.h5's
+ * datasets as binary rows, spectrum.png from a data file of the spectra. */
 #include <stdio.h>
 
 #include "plot_internal.h"
@@ -15,30 +15,34 @@ static int begin(FILE *f, const char *data_path, const char *out_dir, const char
   return bad ? -1 : 0;
 }
 
-int tsc__plot_tracking_script(FILE *f, const char *measured_csv, const char *out_dir,
+int tsc__plot_tracking_script(FILE *f, const char *data_path, bool binary, const char *out_dir,
                               const char *title) {
-  int bad = begin(f, measured_csv, out_dir, "tracking.png", "set multiplot layout 2,1 title ",
+  int bad = begin(f, data_path, out_dir, "tracking.png", "set multiplot layout 2,1 title ",
                   title, "commanded (dashed) and measured rho, tracking error") != 0;
-  /* rho_cmd j in column 1 + j, rho j in 4 + j, err j in 7 + j (SI). */
+  /* rho_cmd j in column 1 + j, rho j in 4 + j, err j in 7 + j (SI), in
+   * both forms of the data. */
+  const char *src = binary ? "binary format='%10double'" : "skip 1";
   bad |= fputs("set lmargin 10\n"
                "unset xlabel\n"
-               "set ylabel 'ρ (mm)'\n"
-               "plot data skip 1 using 1:($2*1e3) with lines ls 1 dt 2 notitle, "
-               "'' skip 1 using 1:($5*1e3) with lines ls 1 title 'ρ1', "
-               "'' skip 1 using 1:($3*1e3) with lines ls 2 dt 2 notitle, "
-               "'' skip 1 using 1:($6*1e3) with lines ls 2 title 'ρ2', "
-               "'' skip 1 using 1:($4*1e3) with lines ls 3 dt 2 notitle, "
-               "'' skip 1 using 1:($7*1e3) with lines ls 3 title 'ρ3'\n"
-               "set xlabel 't (s)'\n"
-               "set ylabel 'error (µm)'\n"
-               /* a constant error would lie on the frame */
-               "set offsets 0, 0, graph 0.05, graph 0.05\n"
-               "plot data skip 1 using 1:($8*1e6) with lines ls 1 title 'err1', "
-               "'' skip 1 using 1:($9*1e6) with lines ls 2 title 'err2', "
-               "'' skip 1 using 1:($10*1e6) with lines ls 3 title 'err3'\n"
-               "unset multiplot\n"
-               "set output\n",
+               "set ylabel 'ρ (mm)'\n",
                f) == EOF;
+  bad |= fprintf(f,
+                 "plot data %s using 1:($2*1e3) with lines ls 1 dt 2 notitle, "
+                 "'' %s using 1:($5*1e3) with lines ls 1 title 'ρ1', "
+                 "'' %s using 1:($3*1e3) with lines ls 2 dt 2 notitle, "
+                 "'' %s using 1:($6*1e3) with lines ls 2 title 'ρ2', "
+                 "'' %s using 1:($4*1e3) with lines ls 3 dt 2 notitle, "
+                 "'' %s using 1:($7*1e3) with lines ls 3 title 'ρ3'\n"
+                 "set xlabel 't (s)'\n"
+                 "set ylabel 'error (µm)'\n"
+                 /* a constant error would lie on the frame */
+                 "set offsets 0, 0, graph 0.05, graph 0.05\n"
+                 "plot data %s using 1:($8*1e6) with lines ls 1 title 'err1', "
+                 "'' %s using 1:($9*1e6) with lines ls 2 title 'err2', "
+                 "'' %s using 1:($10*1e6) with lines ls 3 title 'err3'\n"
+                 "unset multiplot\n"
+                 "set output\n",
+                 src, src, src, src, src, src, src, src, src) < 0;
   return bad ? -1 : 0;
 }
 

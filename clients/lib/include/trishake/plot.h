@@ -21,6 +21,7 @@
 
 #include <stddef.h>
 
+#include "trishake/client.h"
 #include "trishake/model.h"
 
 #ifdef __cplusplus
@@ -44,10 +45,11 @@ enum { TSC_PLOT_MAX_BUCKETS = 1500 };
 int tsc_plot_record(const char *dir, const char *title, const tsk_sample *s, size_t n,
                     const tsk_limits *lim, char *err, size_t err_size);
 
-/* tracking.png from `measured_csv` (the measured writer's file,
- * trishake/measured.h) into `dir`. Returns 0, or -1 with err as above. */
-int tsc_plot_tracking(const char *dir, const char *title, const char *measured_csv, char *err,
-                      size_t err_size);
+/* tracking.png from the measured writer's file at `measured_path`
+ * (trishake/measured.h) in `format`, CSV or HDF5, into `dir`. Returns 0, or
+ * -1 with err as above (for HDF5 also: not such a file). */
+int tsc_plot_tracking(const char *dir, const char *title, const char *measured_path,
+                      tsc_format format, char *err, size_t err_size);
 
 /* Two response spectra at np periods (s), m/s^2, each [0] x, [1] y: the
  * reference (drawn dashed) and the one compared with it, with the names
