@@ -279,17 +279,6 @@ static void store_columns(const group *o, const tsk__span *sp, size_t g, int lo,
     }
 }
 
-/* One sample's row into sample n of out. */
-static void row_to_columns(const tsk_sample *x, const tsk_columns *out, size_t n) {
-  TSK__UNROLL for (int j = 0; j < 3; j++) {
-    out->p[3 * n + j] = x->p[j];
-    out->rho_m[3 * n + j] = x->rho_m[j];
-    out->rhodot_mps[3 * n + j] = x->rhodot_mps[j];
-    out->rhoddot_mps2[3 * n + j] = x->rhoddot_mps2[j];
-    out->tau_N[3 * n + j] = x->tau_N[j];
-  }
-}
-
 static inline int vany(M m) {
   long long r = 0;
   TSK__UNROLL for (int i = 0; i < W; i++) r |= m[i];
@@ -374,7 +363,7 @@ static int predict(const tsk_model *m, const tsk_profile *pr, double rate_hz, ui
           }
           tsk_sample one, *x = dst ? &dst[i - lo] : &one;
           store(&o, &sp, g, i, i + 1, x);
-          if (cols) row_to_columns(x, cols, n_lo + (size_t)(i - lo));
+          if (cols) store_columns(&o, &sp, g, i, i + 1, cols, n_lo + (size_t)(i - lo));
           if (!summary) continue;
           if (touch[i])
             tsk_summary_add(summary, &m->robot.limits, x);

@@ -8,6 +8,7 @@
 #define _GNU_SOURCE
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <time.h>
@@ -87,8 +88,7 @@ int main(void) {
     double *packed = malloc((size_t)n * TSD_PACKED_DOUBLES * sizeof(double));
     if (!packed)
       return 1;
-    for (size_t i = 0; i < (size_t)n * TSD_PACKED_DOUBLES; i++)
-      packed[i] = 0.0;
+    memset(packed, 0, (size_t)n * TSD_PACKED_DOUBLES * sizeof(double)); /* touched */
     tsd_plan plan;
     tsd_plan_init(&plan, n, 200, 5000); /* the daemon's default block sizes */
     r->n_samples = n;
